@@ -1,0 +1,74 @@
+# granlube: LAMMPS plugin package for DEM of granular flows lubricated by small
+# cohesive spheres. Builds build/granlubeplugin.so (load with `plugin load`),
+# links build/lmp to the LAMMPS it was built against, and builds the tests.
+cmake_minimum_required(VERSION 3.16)
+project(granlube VERSION 0.1.0 LANGUAGES C CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "granlube: in-source builds are not allowed; use cmake -B build")
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GRANLUBE_TESTS "Build the GoogleTest suite" ON)
+option(GRANLUBE_SANITIZE "Build plugin and tests with AddressSanitizer + UBSan" OFF)
+set(LAMMPS_SOURCE_DIR "" CACHE PATH
+    "LAMMPS src/ directory to compile against; empty: fetch and build the pinned LAMMPS (tools/get-lammps)")
+set(LAMMPS_BINARY_DIR "" CACHE PATH
+    "LAMMPS build directory with liblammps.so and lmp (integration tests, build/lmp)")
+set(LAMMPS_EXECUTABLE "" CACHE FILEPATH "LAMMPS executable the plugin is loaded into")
+
+if(NOT LAMMPS_SOURCE_DIR)
+  set(_paths ${CMAKE_BINARY_DIR}/lammps-paths.cmake)
+  execute_process(COMMAND ${CMAKE_SOURCE_DIR}/tools/get-lammps --paths ${_paths}
+                  RESULT_VARIABLE _rc)
+  if(NOT _rc EQUAL 0)
+    message(FATAL_ERROR "granlube: tools/get-lammps failed (exit ${_rc}); see the messages above")
+  endif()
+  include(${_paths})
+  set(LAMMPS_SOURCE_DIR ${LAMMPS_SOURCE_DIR} CACHE PATH "" FORCE)
+  set(LAMMPS_BINARY_DIR ${LAMMPS_BINARY_DIR} CACHE PATH "" FORCE)
+  set(LAMMPS_EXECUTABLE ${LAMMPS_EXECUTABLE} CACHE FILEPATH "" FORCE)
+endif()
+if(NOT EXISTS ${LAMMPS_SOURCE_DIR}/lammpsplugin.h OR NOT EXISTS ${LAMMPS_SOURCE_DIR}/fix_neigh_history.h)
+  message(FATAL_ERROR "granlube: ${LAMMPS_SOURCE_DIR} is not a full LAMMPS src/ directory "
+                      "(lammpsplugin.h, fix_neigh_history.h missing)")
+endif()
+if(NOT LAMMPS_EXECUTABLE AND LAMMPS_BINARY_DIR AND EXISTS ${LAMMPS_BINARY_DIR}/lmp)
+  set(LAMMPS_EXECUTABLE ${LAMMPS_BINARY_DIR}/lmp)
+endif()
+message(STATUS "granlube: LAMMPS headers from ${LAMMPS_SOURCE_DIR}")
+
+# The plugin must use the same MPI as the LAMMPS it is loaded into.
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+if(GRANLUBE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_library(granlubeplugin MODULE
+  src/granlubeplugin.cpp
+  src/pair_hertz_sjkr.cpp
+  src/compute_coverage_atom.cpp
+  src/compute_contact_types.cpp
+  src/fix_neigh_history_hertz_sjkr.cpp)
+target_include_directories(granlubeplugin PRIVATE src ${LAMMPS_SOURCE_DIR})
+target_link_libraries(granlubeplugin PRIVATE MPI::MPI_CXX)
+target_compile_options(granlubeplugin PRIVATE -Wall -Wextra)
+set_target_properties(granlubeplugin PROPERTIES PREFIX "" SUFFIX ".so"
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(LAMMPS_EXECUTABLE)
+  file(CREATE_LINK ${LAMMPS_EXECUTABLE} ${CMAKE_BINARY_DIR}/lmp SYMBOLIC)
+  message(STATUS "granlube: build/lmp -> ${LAMMPS_EXECUTABLE}")
+endif()
+
+if(GRANLUBE_TESTS)
+  enable_testing()
+  add_subdirectory(unittest)
+endif()

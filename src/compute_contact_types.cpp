@@ -1,0 +1,186 @@
+/* ----------------------------------------------------------------------
+   granlube: compute contact/types (see doc/compute_contact_types.rst)
+------------------------------------------------------------------------- */
+
+#include "compute_contact_types.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+/* ----------------------------------------------------------------------
+   compute ID group-ID contact/types
+------------------------------------------------------------------------- */
+
+ComputeContactTypes::ComputeContactTypes(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), nmax(0), counts(nullptr), local_matrix(nullptr), matrix(nullptr),
+    list(nullptr)
+{
+  if (narg > 3) error->all(FLERR, "Unknown compute contact/types keyword: {}", arg[3]);
+  if (!atom->radius_flag)
+    error->all(FLERR, "Compute contact/types requires atom style sphere (atom attribute radius)");
+
+  ntypes = atom->ntypes;
+  scalar_flag = 1;
+  extscalar = 1;
+  array_flag = 1;
+  size_array_rows = ntypes;
+  size_array_cols = ntypes;
+  extarray = 1;
+  peratom_flag = 1;
+  size_peratom_cols = ntypes + 1;
+  comm_reverse = ntypes + 1;
+
+  local_matrix = new double[ntypes * ntypes];
+  memory->create(matrix, ntypes, ntypes, "contact/types:matrix");
+  array = matrix;
+}
+
+ComputeContactTypes::~ComputeContactTypes()
+{
+  memory->destroy(counts);
+  memory->destroy(matrix);
+  delete[] local_matrix;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeContactTypes::init()
+{
+  if (force->pair == nullptr)
+    error->all(FLERR, "Compute contact/types requires a pair style to size its neighbor list");
+  if (atom->ntypes != ntypes)
+    error->all(FLERR, "Compute contact/types: number of atom types changed since it was defined");
+  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);
+}
+
+void ComputeContactTypes::init_list(int /*id*/, NeighList *ptr)
+{
+  list = ptr;
+}
+
+/* ----------------------------------------------------------------------
+   one pass over the half list: a contact is r < R_i + R_j. With newton off a
+   pair with a ghost partner is listed on both ranks, so it counts 1/2 in the
+   global matrix on each; per-atom counts go to owned atoms only (newton off)
+   or are summed back to owners (newton on).
+------------------------------------------------------------------------- */
+
+void ComputeContactTypes::tally(bool peratom)
+{
+  if (peratom && atom->nmax > nmax) {
+    memory->destroy(counts);
+    nmax = atom->nmax;
+    memory->create(counts, nmax, ntypes + 1, "contact/types:counts");
+    array_atom = counts;
+  }
+
+  neighbor->build_one(list);
+
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+
+  if (peratom) {
+    const int nall = nlocal + atom->nghost;
+    for (int i = 0; i < nall; i++)
+      for (int k = 0; k <= ntypes; k++) counts[i][k] = 0.0;
+  }
+  for (int k = 0; k < ntypes * ntypes; k++) local_matrix[k] = 0.0;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const bool in_i = mask[i] & groupbit;
+      const bool in_j = mask[j] & groupbit;
+      if (!in_i && !in_j) continue;
+      const double delx = x[i][0] - x[j][0];
+      const double dely = x[i][1] - x[j][1];
+      const double delz = x[i][2] - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum) continue;
+
+      const int ti = type[i] - 1;
+      const int tj = type[j] - 1;
+      const double weight = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+      local_matrix[ti * ntypes + tj] += weight;
+      if (ti != tj) local_matrix[tj * ntypes + ti] += weight;
+
+      if (peratom) {
+        if (in_i) {
+          counts[i][tj] += 1.0;
+          counts[i][ntypes] += 1.0;
+        }
+        if (in_j && (newton_pair || j < nlocal)) {
+          counts[j][ti] += 1.0;
+          counts[j][ntypes] += 1.0;
+        }
+      }
+    }
+  }
+
+  if (peratom && newton_pair) comm->reverse_comm(this);
+  MPI_Allreduce(local_matrix, &matrix[0][0], ntypes * ntypes, MPI_DOUBLE, MPI_SUM, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double ComputeContactTypes::compute_scalar()
+{
+  invoked_scalar = update->ntimestep;
+  compute_array();
+  scalar = 0.0;
+  for (int i = 0; i < ntypes; i++)
+    for (int j = i; j < ntypes; j++) scalar += matrix[i][j];
+  return scalar;
+}
+
+void ComputeContactTypes::compute_array()
+{
+  invoked_array = update->ntimestep;
+  tally(false);
+}
+
+void ComputeContactTypes::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  tally(true);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int ComputeContactTypes::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k <= ntypes; k++) buf[m++] = counts[i][k];
+  return m;
+}
+
+void ComputeContactTypes::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k <= ntypes; k++) counts[list[i]][k] += buf[m++];
+}
+
+double ComputeContactTypes::memory_usage()
+{
+  return (double) nmax * (ntypes + 1) * sizeof(double);
+}

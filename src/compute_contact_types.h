@@ -1,0 +1,40 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   granlube: compute contact/types, a LAMMPS plugin style.
+   Contacts per type pair (global), their total, and per-atom typed
+   coordination numbers, in one pass over a neighbor list.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_COMPUTE_CONTACT_TYPES_H
+#define LMP_COMPUTE_CONTACT_TYPES_H
+
+#include "compute.h"
+
+namespace LAMMPS_NS {
+
+class ComputeContactTypes : public Compute {
+ public:
+  ComputeContactTypes(class LAMMPS *, int, char **);
+  ~ComputeContactTypes() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  double compute_scalar() override;
+  void compute_array() override;
+  void compute_peratom() override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+ private:
+  int ntypes;
+  int nmax;
+  double **counts;        // per-atom: contacts with each type, then total
+  double *local_matrix;   // flat ntypes x ntypes on this rank
+  double **matrix;        // global
+  class NeighList *list;
+
+  void tally(bool peratom);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

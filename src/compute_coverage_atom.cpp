@@ -1,0 +1,150 @@
+/* ----------------------------------------------------------------------
+   granlube: compute coverage/atom (see doc/compute_coverage_atom.rst)
+------------------------------------------------------------------------- */
+
+#include "compute_coverage_atom.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "contact_hertz_sjkr.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+namespace gc = granlube::contact;
+
+/* ----------------------------------------------------------------------
+   compute ID group-ID coverage/atom group2-ID [area projected|cap]
+------------------------------------------------------------------------- */
+
+ComputeCoverageAtom::ComputeCoverageAtom(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), nmax(0), area(Area::PROJECTED), coverage(nullptr), list(nullptr)
+{
+  if (narg < 4) utils::missing_cmd_args(FLERR, "compute coverage/atom: group2-ID", error);
+  const int jgroup = group->find(arg[3]);
+  if (jgroup == -1) error->all(FLERR, "Compute coverage/atom group2 ID {} does not exist", arg[3]);
+  jgroupbit = group->bitmask[jgroup];
+
+  int iarg = 4;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "area") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute coverage/atom area", error);
+      if (strcmp(arg[iarg + 1], "projected") == 0)
+        area = Area::PROJECTED;
+      else if (strcmp(arg[iarg + 1], "cap") == 0)
+        area = Area::CAP;
+      else
+        error->all(FLERR, "Unknown compute coverage/atom area value: {} (expected projected or cap)",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Unknown compute coverage/atom keyword: {}", arg[iarg]);
+    }
+  }
+
+  if (!atom->radius_flag)
+    error->all(FLERR, "Compute coverage/atom requires atom style sphere (atom attribute radius)");
+
+  peratom_flag = 1;
+  size_peratom_cols = 0;
+  comm_reverse = 1;
+}
+
+ComputeCoverageAtom::~ComputeCoverageAtom()
+{
+  memory->destroy(coverage);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeCoverageAtom::init()
+{
+  if (force->pair == nullptr)
+    error->all(FLERR, "Compute coverage/atom requires a pair style to size its neighbor list");
+  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);
+}
+
+void ComputeCoverageAtom::init_list(int /*id*/, NeighList *ptr)
+{
+  list = ptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeCoverageAtom::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+
+  if (atom->nmax > nmax) {
+    memory->destroy(coverage);
+    nmax = atom->nmax;
+    memory->create(coverage, nmax, "coverage/atom:coverage");
+    vector_atom = coverage;
+  }
+
+  neighbor->build_one(list);
+
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) coverage[i] = 0.0;
+
+  const bool cap = (area == Area::CAP);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!(mask[i] & (groupbit | jgroupbit))) continue;
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const bool add_i = (mask[i] & groupbit) && (mask[j] & jgroupbit);
+      const bool add_j = (mask[j] & groupbit) && (mask[i] & jgroupbit);
+      if (!add_i && !add_j) continue;
+      const double delx = x[i][0] - x[j][0];
+      const double dely = x[i][1] - x[j][1];
+      const double delz = x[i][2] - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum) continue;
+      if (cap) {
+        const double r = sqrt(rsq);
+        if (add_i) coverage[i] += gc::coverage_cap(radius[i], radius[j], r);
+        if (add_j) coverage[j] += gc::coverage_cap(radius[j], radius[i], r);
+      } else {
+        if (add_i) coverage[i] += gc::coverage_projected(radius[i], radius[j]);
+        if (add_j) coverage[j] += gc::coverage_projected(radius[j], radius[i]);
+      }
+    }
+  }
+
+  // with newton on, a pair with a ghost partner is seen by one rank only
+  if (force->newton_pair) comm->reverse_comm(this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int ComputeCoverageAtom::pack_reverse_comm(int n, int first, double *buf)
+{
+  for (int i = 0; i < n; i++) buf[i] = coverage[first + i];
+  return n;
+}
+
+void ComputeCoverageAtom::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  for (int i = 0; i < n; i++) coverage[list[i]] += buf[i];
+}
+
+double ComputeCoverageAtom::memory_usage()
+{
+  return (double) nmax * sizeof(double);
+}

@@ -1,0 +1,82 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   granlube: pair style hertz/sjkr, a LAMMPS plugin style.
+   Hertz contact with restitution damping, tangential history with Coulomb
+   friction, per-type-pair tables and type-pair-selective SJKR cohesion.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_HERTZ_SJKR_H
+#define LMP_PAIR_HERTZ_SJKR_H
+
+#include "pair.h"
+
+#include "contact_hertz_sjkr.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+class PairHertzSJKR : public Pair {
+ public:
+  PairHertzSJKR(class LAMMPS *);
+  ~PairHertzSJKR() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  void reset_dt() override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+  double atom2cut(int) override;
+  double radii2cut(double, double) override;
+
+ protected:
+  // settings
+  int tangential_reduce;
+  double dt_check_fraction;    // 0 disables the time-step check
+  double vmax;
+
+  // per type pair coefficients, symmetric, indexed [1..ntypes]
+  double **kn, **kt, **restitution, **mu, **cohesion;
+  int **coeff_set;    // the real "was this pair set" flag, see coeff()
+  granlube::contact::PairConstants *constants;    // flat (ntypes+1)^2, built in init_one
+
+  double dt;
+  int freeze_group_bit;
+  int neighprev;
+  int nmax;
+  double *mass_rigid;
+  class Fix *fix_rigid;
+  class FixDummy *fix_dummy;
+  class FixNeighHistory *fix_history;
+  std::string history_id;
+
+  double *onerad_dynamic, *onerad_frozen;
+  double *maxrad_dynamic, *maxrad_frozen;
+
+  void allocate();
+  void set_pair(int, int, double, double, double, double, double);
+  void check_values(const std::string &, double, double, double, double, double);
+  void read_file(const char *, int, char **);
+  void check_timestep();
+  double effective_mass(int, int) const;
+  const granlube::contact::PairConstants &pair_constants(int itype, int jtype) const
+  {
+    return constants[itype * (atom_ntypes + 1) + jtype];
+  }
+  int atom_ntypes;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Layer 1: the contact mathematics, no LAMMPS.
+add_executable(test_contact contact/test_contact.cpp)
+target_include_directories(test_contact PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(test_contact PRIVATE GTest::gtest_main)
+gtest_discover_tests(test_contact TEST_PREFIX "contact." PROPERTIES LABELS unit)
+
+# Layer 2: LAMMPS through its C++ API, with the plugin loaded.
+find_library(LAMMPS_LIBRARY NAMES lammps PATHS ${LAMMPS_BINARY_DIR} NO_DEFAULT_PATH)
+if(NOT LAMMPS_LIBRARY)
+  message(WARNING "granlube: no liblammps in LAMMPS_BINARY_DIR='${LAMMPS_BINARY_DIR}': "
+                  "integration tests are not built")
+  return()
+endif()
+
+add_executable(test_lammps
+  lammps/main.cpp
+  lammps/test_plugin.cpp
+  lammps/test_pair_hertz_sjkr.cpp
+  lammps/test_pair_errors.cpp
+  lammps/test_computes.cpp
+  lammps/test_consistency.cpp)
+target_include_directories(test_lammps PRIVATE ${CMAKE_SOURCE_DIR}/src ${LAMMPS_SOURCE_DIR})
+target_link_libraries(test_lammps PRIVATE ${LAMMPS_LIBRARY} MPI::MPI_CXX GTest::gtest)
+target_compile_definitions(test_lammps PRIVATE
+  GRANLUBE_PLUGIN="$<TARGET_FILE:granlubeplugin>"
+  GRANLUBE_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials"
+  GRANLUBE_LMP="${LAMMPS_EXECUTABLE}")
+add_dependencies(test_lammps granlubeplugin)
+
+set(_mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1)
+if(GRANLUBE_SANITIZE)
+  list(APPEND _mpi_env ASAN_OPTIONS=detect_leaks=0)
+endif()
+gtest_discover_tests(test_lammps TEST_PREFIX "lammps." DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS integration ENVIRONMENT "${_mpi_env}")
+
+# The same binary on 2 ranks: tests named Parallel* compare 2 ranks with 1.
+add_test(NAME mpi.two_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+                 $<TARGET_FILE:test_lammps> --gtest_filter=Parallel*:Computes*:Pair*)
+set_tests_properties(mpi.two_ranks PROPERTIES LABELS mpi ENVIRONMENT "${_mpi_env}")

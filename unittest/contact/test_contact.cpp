@@ -1,0 +1,273 @@
+// Unit tests of the pure contact mathematics (no LAMMPS): each compares with an
+// independent analytic result or with an integrated two-body collision.
+
+#include "contact_hertz_sjkr.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace granlube::contact;
+
+namespace {
+
+// Lens (intersection circle) area from the plane where the two spheres meet.
+double lens_area_geometric(double ri, double rj, double r)
+{
+  const double x = (r * r + ri * ri - rj * rj) / (2.0 * r);
+  return pi * (ri * ri - x * x);
+}
+
+ContactInput head_on(double ri, double rj, double gap_overlap, double vrel, double meff)
+{
+  ContactInput in{};
+  const double r = ri + rj - gap_overlap;
+  in.dx[0] = r;
+  in.rsq = r * r;
+  in.ri = ri;
+  in.rj = rj;
+  in.meff = meff;
+  in.vr[0] = vrel;
+  return in;
+}
+
+// Two spheres approach head on along x with relative speed v0 and separate;
+// returns (rebound speed / impact speed, contact duration). Integrates the
+// relative coordinate with velocity Verlet at dt = t_H/steps.
+struct Collision {
+  double restitution;
+  double duration;
+};
+
+Collision collide(const PairConstants &c, double ri, double rj, double mi, double mj, double v0,
+                  int steps = 4000)
+{
+  const double meff = effective_mass(mi, mj);
+  const double reff = effective_radius(ri, rj);
+  const double dt = hertz_contact_time(meff, reff, c.kn, v0) / steps;
+  double gap = ri + rj;    // centre distance at first touch
+  double v = -v0;          // d(distance)/dt, approaching
+  double history[3] = {0.0, 0.0, 0.0};
+  double t = 0.0;
+  ContactOutput out{};
+  auto force = [&](double dist, double vel) {
+    ContactInput in = head_on(ri, rj, ri + rj - dist, vel, meff);
+    hertz_sjkr_contact(c, in, history, dt, true, false, out);
+    return out.fn_total;
+  };
+  double f = 0.0;
+  gap += v * dt;
+  while (gap < ri + rj) {
+    // half kick, drift, force, half kick on the relative coordinate
+    f = force(gap, v);
+    v += 0.5 * dt * f / meff;
+    gap += v * dt;
+    if (gap >= ri + rj) break;
+    f = force(gap, v);
+    v += 0.5 * dt * f / meff;
+    t += dt;
+  }
+  return {v / v0, t};
+}
+
+}    // namespace
+
+TEST(ContactMath, LensAreaMatchesGeometry)
+{
+  const double radii[][2] = {{0.5, 0.5}, {0.5, 0.05}, {0.05, 0.05}, {0.575, 0.425}};
+  for (const auto &rr : radii) {
+    for (double frac : {1e-4, 1e-2, 0.2}) {
+      const double r = (rr[0] + rr[1]) * (1.0 - frac);
+      if (r <= std::fabs(rr[0] - rr[1])) continue;    // engulfed: no lens
+      const double expect = lens_area_geometric(rr[0], rr[1], r);
+      // the geometric form cancels in ri^2 - x^2: its error is ~ eps * pi * ri^2
+      const double tol = 16.0 * 2.2e-16 * pi * rr[0] * rr[0];
+      EXPECT_NEAR(lens_area(rr[0], rr[1], r), expect, tol) << rr[0] << " " << rr[1];
+    }
+  }
+}
+
+TEST(ContactMath, LensAreaSmallOverlapLimit)
+{
+  // A -> 2 pi R* delta as delta -> 0, with relative error O(delta/R*)
+  const double ri = 0.5, rj = 0.05, reff = effective_radius(ri, rj);
+  for (double delta : {1e-3 * reff, 1e-4 * reff}) {
+    const double a = lens_area(ri, rj, ri + rj - delta);
+    EXPECT_NEAR(a / (2.0 * pi * reff * delta), 1.0, 2.0 * delta / reff);
+  }
+  EXPECT_EQ(lens_area(ri, rj, ri + rj), 0.0);
+  EXPECT_EQ(lens_area(ri, rj, ri + rj + 1e-9), 0.0);
+  EXPECT_EQ(lens_area(ri, rj, 0.5 * (ri - rj)), 0.0);    // engulfed: no lens
+}
+
+TEST(ContactMath, MaterialStiffness)
+{
+  // like materials: Y* = Y/(2(1-nu^2)), G* = Y/(4(2-nu)(1+nu))
+  const double y = 1e7, nu = 0.25;
+  EXPECT_DOUBLE_EQ(kn_from_material(y, nu), 4.0 / 3.0 * y / (2.0 * (1.0 - nu * nu)));
+  const double g = y / (2.0 * (1.0 + nu));    // shear modulus
+  const double gstar = g / (2.0 * (2.0 - nu));
+  EXPECT_NEAR(kt_from_material(y, nu), 8.0 * gstar, 1e-9 * gstar);
+  EXPECT_NEAR(restitution_beta(1.0), 0.0, 1e-300);
+}
+
+TEST(ContactMath, RestitutionIndependentOfSpeedAndSize)
+{
+  // bulk-bulk, bulk-lube, lube-lube with the paper's sizes, density ratio 2.4
+  const double rb = 0.5, rl = 0.05;
+  const double mb = 1.0, ml = std::pow(rl / rb, 3) / 2.4;
+  struct Case {
+    double ri, rj, mi, mj, e;
+  } cases[] = {{rb, rb, mb, mb, 0.7}, {rb, rl, mb, ml, 0.3}, {rl, rl, ml, ml, 0.05},
+               {rb, rl, mb, ml, 0.7}, {rl, rl, ml, ml, 0.3}};
+  for (const auto &k : cases) {
+    const auto c = make_pair_constants(7.1e6, 9.1e6, k.e, 0.0, 0.0);
+    for (double v0 : {0.1, 2.0}) {
+      const auto col = collide(c, k.ri, k.rj, k.mi, k.mj, v0);
+      EXPECT_NEAR(col.restitution, k.e, 0.01 * k.e) << "e " << k.e << " v0 " << v0;
+    }
+  }
+}
+
+TEST(ContactMath, ElasticContactTimeIsHertzTime)
+{
+  // e = 1: no damping; duration 2.87 (m*^2/(R* Y*^2 v))^(1/5) (2.87 rounds 2.868)
+  const auto c = make_pair_constants(2e6, 2e6, 1.0, 0.0, 0.0);
+  const auto col = collide(c, 0.5, 0.5, 1.0, 1.0, 1.0);
+  EXPECT_NEAR(col.restitution, 1.0, 1e-4);
+  const double th = hertz_contact_time(0.5, 0.25, 2e6, 1.0);
+  EXPECT_NEAR(col.duration / th, 1.0, 0.01);
+}
+
+TEST(ContactMath, CohesionBalancesWeightAtPredictedOverlap)
+{
+  // static contact: kn a delta - C A(delta) = m g has a root; at it fn_total = m g
+  const double ri = 0.5, rj = 0.05, kn = 7.1e6, cval = 8e4, weight = 1e-3;
+  const auto c = make_pair_constants(kn, kn, 0.3, 0.1, cval);
+  const double reff = effective_radius(ri, rj);
+  auto net = [&](double delta) {
+    return kn * std::sqrt(reff * delta) * delta - cval * lens_area(ri, rj, ri + rj - delta) -
+           weight;
+  };
+  double lo = 1e-12, hi = 0.5 * reff;
+  // the net force is negative at small overlap (cohesion wins), positive later
+  ASSERT_LT(net(1e-6 * reff), 0.0);
+  ASSERT_GT(net(hi), 0.0);
+  lo = 1e-6 * reff;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (net(mid) > 0.0 ? hi : lo) = mid;
+  }
+  const double delta = 0.5 * (lo + hi);
+  // small-overlap estimate delta/R* ~ (2 pi C/kn)^2, about 0.5% here
+  EXPECT_NEAR(delta / reff, std::pow(2.0 * pi * cval / kn, 2), 0.05 * delta / reff);
+  double history[3] = {0, 0, 0};
+  ContactOutput out{};
+  hertz_sjkr_contact(c, head_on(ri, rj, delta, 0.0, 1e-3), history, 1e-5, true, false, out);
+  EXPECT_NEAR(out.fn_total, weight, 1e-9 * kn * reff * reff);
+  EXPECT_GT(out.f_coh, 0.0);
+
+  // the same contact without cohesion has no attraction at all
+  const auto dry = make_pair_constants(kn, kn, 0.3, 0.1, 0.0);
+  hertz_sjkr_contact(dry, head_on(ri, rj, delta, 0.0, 1e-3), history, 1e-5, true, false, out);
+  EXPECT_EQ(out.f_coh, 0.0);
+  // delta goes through r = ri + rj - delta and back: relative round-off ~ eps R/delta
+  EXPECT_NEAR(out.fn_total, kn * std::sqrt(reff * delta) * delta, 1e-12 * out.fn_total);
+}
+
+TEST(ContactMath, CoulombLimitAndStick)
+{
+  const double ri = 0.5, rj = 0.5, mu = 0.3;
+  const auto c = make_pair_constants(2e6, 2.5e6, 0.7, mu, 0.0);
+  ContactInput in = head_on(ri, rj, 1e-3, 0.0, 0.5);
+  in.vr[1] = 0.5;    // sliding along y
+  double history[3] = {0, 0, 0};
+  ContactOutput out{};
+  const double dt = 1e-5;
+  bool slipped = false;
+  for (int step = 0; step < 2000; ++step) {
+    hertz_sjkr_contact(c, in, history, dt, true, false, out);
+    const double ft = std::sqrt(out.ft[0] * out.ft[0] + out.ft[1] * out.ft[1] + out.ft[2] * out.ft[2]);
+    ASSERT_LE(ft, mu * std::fabs(out.fn_ref) * (1.0 + 1e-12)) << "step " << step;
+    EXPECT_EQ(out.ft[0], 0.0);    // tangential force stays in the tangent plane
+    if (out.sliding) {
+      slipped = true;
+      EXPECT_NEAR(ft, mu * std::fabs(out.fn_ref), 1e-12 * ft);
+      // history follows the Coulomb force: xi = -F_t/(kt a)
+      const double kta = c.kt * std::sqrt(effective_radius(ri, rj) * out.delta);
+      EXPECT_NEAR(history[1], -out.ft[1] / kta, 1e-12 * std::fabs(history[1]));
+    }
+  }
+  EXPECT_TRUE(slipped);
+
+  // stick: a small displacement well below the limit gives the elastic + damping force
+  double small[3] = {0.0, 1e-7, 0.0};
+  in.vr[1] = 0.0;
+  hertz_sjkr_contact(c, in, small, dt, false, false, out);
+  EXPECT_FALSE(out.sliding);
+  const double a = std::sqrt(effective_radius(ri, rj) * 1e-3);
+  EXPECT_NEAR(out.ft[1], -c.kt * a * 1e-7, 1e-12);
+}
+
+TEST(ContactMath, TangentialReduceUsesNetNormalForce)
+{
+  const double ri = 0.5, rj = 0.05;
+  const auto c = make_pair_constants(7.1e6, 7.1e6, 0.3, 0.1, 8e4);
+  ContactInput in = head_on(ri, rj, 2e-4, 0.0, 4e-4);
+  double h1[3] = {0.0, 1.0, 0.0}, h2[3] = {0.0, 1.0, 0.0};    // far beyond the limit
+  ContactOutput plain{}, reduced{};
+  hertz_sjkr_contact(c, in, h1, 1e-5, false, false, plain);
+  hertz_sjkr_contact(c, in, h2, 1e-5, false, true, reduced);
+  EXPECT_NEAR(std::fabs(plain.ft[1]), 0.1 * std::fabs(plain.fn_ref), 1e-12);
+  EXPECT_NEAR(std::fabs(reduced.ft[1]), 0.1 * std::fabs(plain.fn_ref - plain.f_coh), 1e-12);
+}
+
+TEST(ContactMath, SwappingPartnersNegatesForcesExactly)
+{
+  const auto c = make_pair_constants(2e6, 2.5e6, 0.3, 0.1, 8e4);
+  ContactInput a{};
+  a.dx[0] = 0.31;
+  a.dx[1] = -0.4;
+  a.dx[2] = 0.2;
+  a.rsq = a.dx[0] * a.dx[0] + a.dx[1] * a.dx[1] + a.dx[2] * a.dx[2];
+  a.ri = 0.5;
+  a.rj = 0.07;
+  a.meff = 3e-4;
+  const double vr[3] = {0.3, -0.7, 0.11}, wi[3] = {1.0, 2.0, -3.0}, wj[3] = {-5.0, 0.5, 7.0};
+  ContactInput b = a;
+  b.ri = a.rj;
+  b.rj = a.ri;
+  for (int k = 0; k < 3; ++k) {
+    a.vr[k] = vr[k];
+    a.wi[k] = wi[k];
+    a.wj[k] = wj[k];
+    b.dx[k] = -a.dx[k];
+    b.vr[k] = -vr[k];
+    b.wi[k] = wj[k];
+    b.wj[k] = wi[k];
+  }
+  double ha[3] = {1e-4, 2e-4, -1e-4}, hb[3] = {-1e-4, -2e-4, 1e-4};
+  ContactOutput oa{}, ob{};
+  for (int step = 0; step < 50; ++step) {
+    hertz_sjkr_contact(c, a, ha, 1e-5, true, false, oa);
+    hertz_sjkr_contact(c, b, hb, 1e-5, true, false, ob);
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(oa.f[k], -ob.f[k]);
+      ASSERT_EQ(oa.torque_i[k], ob.torque_j[k]);
+      ASSERT_EQ(oa.torque_j[k], ob.torque_i[k]);
+      ASSERT_EQ(ha[k], -hb[k]);
+    }
+  }
+}
+
+TEST(ContactMath, CoverageFractions)
+{
+  // projected circle of a d=0.1 sphere over a d=1 sphere: 1/400
+  EXPECT_DOUBLE_EQ(coverage_projected(0.5, 0.05), 1.0 / 400.0);
+  // cap fraction h/(2R): compare with the cap height from the intersection plane
+  const double ri = 0.5, rj = 0.05, r = 0.54;
+  const double x = (r * r + ri * ri - rj * rj) / (2.0 * r);
+  EXPECT_NEAR(coverage_cap(ri, rj, r), (ri - x) / (2.0 * ri), 1e-15);
+  EXPECT_EQ(coverage_cap(ri, rj, ri + rj), 0.0);
+  EXPECT_EQ(coverage_cap(ri, rj, 0.1), 0.0);    // engulfed lubricant covers nothing
+}

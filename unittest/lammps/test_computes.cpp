@@ -1,0 +1,256 @@
+// coverage/atom and contact/types on configurations with known answers, with
+// newton on/off and neighbor bin/multi (the mpi.two_ranks test reruns these on
+// 2 ranks), and rerun reproducing values computed during a run.
+#include "lammps_fixture.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+using granlube_test::Lammps;
+
+namespace {
+
+struct Variant {
+  const char *newton;
+  const char *neighbor;
+};
+const Variant kVariants[] = {{"on", "bin"}, {"off", "bin"}, {"on", "multi"}, {"off", "multi"}};
+
+std::string newton_cmd(const Variant &v) { return fmt::format("newton {}\n", v.newton); }
+
+// after create_box: collection/type needs the number of types
+std::string neighbor_cmds(const Variant &v)
+{
+  std::string s;
+  if (std::string(v.neighbor) == "multi")
+    s += "neighbor 0.05 multi\ncomm_modify mode multi vel yes\nneigh_modify collection/type 2 1 2\n";
+  else
+    s += "comm_modify vel yes\nneighbor 0.05 bin\n";
+  return s;
+}
+
+const std::string kPair = "pair_style hertz/sjkr dt_check no\npair_coeff * * " +
+    granlube_test::potentials_dir() + "/paper_table2.sjkr bulk lube\n";
+
+// k points spread over a sphere (Fibonacci spiral)
+std::vector<std::array<double, 3>> sphere_points(int k)
+{
+  std::vector<std::array<double, 3>> p;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < k; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / k;
+    const double rho = std::sqrt(1.0 - z * z);
+    p.push_back({rho * std::cos(golden * i), rho * std::sin(golden * i), z});
+  }
+  return p;
+}
+
+}    // namespace
+
+TEST(Computes, CoverageCountsProjectedCircles)
+{
+  for (const auto &var : kVariants)
+    for (int k : {1, 12, 60}) {
+      Lammps lmp;
+      lmp.cmds("units lj\natom_style sphere\natom_modify map array\nboundary p p p\n" + newton_cmd(var));
+      lmp.cmds(R"(
+region box block -3 3 -3 3 -3 3
+create_box 2 box
+)");
+      lmp.cmds(neighbor_cmds(var));
+      lmp.cmds(R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1.05 0 0
+create_atoms 2 single 0.525 0 0
+create_atoms 2 single -0.55000001 0 0
+)");
+      // k lubricants on the far side of bulk 1 at a small overlap
+      for (const auto &p : sphere_points(k)) {
+        if (p[0] > 0.0) continue;
+        const double r = 0.55 - 1e-4;
+        lmp.cmd(fmt::format("create_atoms 2 single {} {} {}", r * p[0], r * p[1], r * p[2]));
+      }
+      lmp.cmds("set type 1 diameter 1.0 mass 1.0\nset type 2 diameter 0.1 mass 4.17e-4\n" + kPair);
+      lmp.cmds(R"(
+group bulk type 1
+group lube type 2
+compute cov bulk coverage/atom lube
+compute cap bulk coverage/atom lube area cap
+run 0
+)");
+      int placed = 0;
+      for (const auto &p : sphere_points(k))
+        if (p[0] <= 0.0) placed++;
+      const auto cov = lmp.peratom("cov");
+      // bridging lubricant (0.525 from both) adds 1/400 to each; the one at 0.55000001 none
+      EXPECT_NEAR(cov.at(1), (placed + 1) / 400.0, 1e-14) << var.newton << " " << var.neighbor;
+      EXPECT_NEAR(cov.at(2), 1 / 400.0, 1e-15);
+      EXPECT_EQ(cov.at(3), 0.0);    // lubricant is not in the compute group
+      const auto cap = lmp.peratom("cap");
+      EXPECT_GT(cap.at(2), 0.0);
+      EXPECT_LT(cap.at(2), cov.at(2));    // a shallow cap is smaller than the projected circle
+    }
+}
+
+TEST(Computes, SimpleCubicLatticeCoordination)
+{
+  for (const auto &var : kVariants) {
+    Lammps lmp;
+    lmp.cmds("units lj\natom_style sphere\natom_modify map array\nboundary p p p\n" + newton_cmd(var));
+    // 6x6x6 touching spheres (spacing 0.999 d), type by layer parity in z
+    lmp.cmds(R"(
+lattice sc 1.003003004
+region box block 0 6 0 6 0 6
+create_box 2 box
+)");
+    lmp.cmds(neighbor_cmds(var));
+    lmp.cmds(R"(
+create_atoms 1 box
+variable layer atom floor(z/0.999+0.5)
+variable odd atom v_layer-2*floor(v_layer/2)
+group odd variable odd
+set group odd type 2
+set type * diameter 1.0 mass 1.0
+)");
+    lmp.cmds(kPair);
+    lmp.cmds(R"(
+compute ct all contact/types
+compute ct1 all contact/types
+group one type 1
+compute ctg one contact/types
+run 0
+)");
+    const double n = 216.0;
+    double **m = lmp.global_array("ct");
+    EXPECT_DOUBLE_EQ(m[0][0], n);    // in-layer contacts: 2 per atom of each type
+    EXPECT_DOUBLE_EQ(m[1][1], n);
+    EXPECT_DOUBLE_EQ(m[0][1], n);    // one contact per atom between layers
+    EXPECT_DOUBLE_EQ(m[1][0], n);
+    EXPECT_DOUBLE_EQ(lmp.global_scalar("ct1"), 3.0 * n);
+    const auto z = lmp.peratom("ct", 2);
+    const auto same1 = lmp.peratom("ct", 0);
+    const auto other = lmp.peratom("ct", 1);
+    for (const auto &[id, zi] : z) ASSERT_DOUBLE_EQ(zi, 6.0) << var.newton << " " << var.neighbor;
+    double sum = 0.0;
+    for (const auto &[id, zi] : z) sum += zi;
+    EXPECT_DOUBLE_EQ(sum, 2.0 * lmp.global_scalar("ct1"));    // each contact has two ends
+    int ones = 0;
+    for (const auto &[id, c] : same1)
+      if (c == 4.0 && other.at(id) == 2.0) ones++;
+    EXPECT_EQ(ones, 108);
+    double **g = lmp.global_array("ctg");
+    EXPECT_DOUBLE_EQ(g[0][0], n);
+    EXPECT_DOUBLE_EQ(g[0][1], n);
+    EXPECT_DOUBLE_EQ(g[1][1], 0.0);    // no atom of group one
+  }
+}
+
+TEST(Computes, BadInputErrors)
+{
+  const std::string box = R"(
+units lj
+atom_style sphere
+region box block -2 2 -2 2 -2 2
+create_box 2 box
+group lube type 2
+)";
+  EXPECT_LAMMPS_ERROR(box + "compute c all coverage/atom\n",
+                      "Illegal compute coverage/atom: group2-ID command: missing argument");
+  EXPECT_LAMMPS_ERROR(box + "compute c all coverage/atom nosuchgroup\n",
+                      "group2 ID nosuchgroup does not exist");
+  EXPECT_LAMMPS_ERROR(box + "compute c all coverage/atom lube area sphere\n",
+                      "Unknown compute coverage/atom area value: sphere");
+  EXPECT_LAMMPS_ERROR(box + "compute c all coverage/atom lube weight 2\n",
+                      "Unknown compute coverage/atom keyword: weight");
+  EXPECT_LAMMPS_ERROR(box + "compute c all contact/types lube\n",
+                      "Unknown compute contact/types keyword: lube");
+  const std::string atomic = R"(
+units lj
+atom_style atomic
+region box block -2 2 -2 2 -2 2
+create_box 2 box
+)";
+  EXPECT_LAMMPS_ERROR(atomic + "compute c all coverage/atom all\n", "requires atom style sphere");
+  EXPECT_LAMMPS_ERROR(atomic + "compute c all contact/types\n", "requires atom style sphere");
+}
+
+TEST(Computes, RerunReproducesRunValues)
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const std::string dir = granlube_test::shared_tempdir();
+  const std::string analysis = R"(
+group bulk type 1
+group lube type 2
+compute cov bulk coverage/atom lube
+compute sig bulk reduce ave c_cov
+compute ct all contact/types
+variable pl equal c_ct[1][2]
+variable ll equal c_ct[2][2]
+fix out all ave/time 20 1 20 c_sig c_ct v_pl v_ll file )";
+  {
+    Lammps lmp;
+    lmp.cmds(R"(
+units lj
+atom_style sphere
+atom_modify map array
+boundary p p p
+comm_modify vel yes
+region box block 0 3.75 0 3.75 0 3.75 units box
+create_box 2 box
+)");
+    // 27 bulk spheres 1.25 apart, lubricant near each along +x (touching),
+    // -x (just apart) and +y (touching)
+    for (int ix = 0; ix < 3; ++ix)
+      for (int iy = 0; iy < 3; ++iy)
+        for (int iz = 0; iz < 3; ++iz) {
+          const double x = 1.25 * ix + 0.6, y = 1.25 * iy + 0.6, z = 1.25 * iz + 0.6;
+          lmp.cmd(fmt::format("create_atoms 1 single {} {} {} units box", x, y, z));
+          lmp.cmd(fmt::format("create_atoms 2 single {} {} {} units box remap yes", x + 0.549, y, z));
+          lmp.cmd(fmt::format("create_atoms 2 single {} {} {} units box remap yes", x - 0.552, y, z));
+          lmp.cmd(fmt::format("create_atoms 2 single {} {} {} units box remap yes", x, y + 0.545, z));
+        }
+    lmp.cmds(R"(
+set type 1 diameter 1.0 mass 1.0
+set type 2 diameter 0.1 mass 4.17e-4
+velocity all create 0.002 87287 loop geom
+)");
+    lmp.cmds(kPair);
+    lmp.cmds("timestep 2e-5\nfix 1 all nve/sphere\nrun 0\nwrite_data " + dir + "/start.data\n");
+    lmp.cmds(analysis + dir + "/run.txt");
+    lmp.cmd("dump d all custom 20 " + dir + "/dump.txt id x y z vx vy vz");
+    // full precision: the default %g would move spheres across the contact test
+    lmp.cmd("dump_modify d format float %.17g");
+    lmp.cmd("run 200");
+  }
+  {
+    Lammps lmp;
+    lmp.cmds("units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n");
+    lmp.cmd("pair_style hertz/sjkr dt_check no");
+    lmp.cmd("read_data " + dir + "/start.data");
+    lmp.cmds(kPair);
+    lmp.cmds(analysis + dir + "/rerun.txt");
+    lmp.cmd("rerun " + dir + "/dump.txt dump x y z vx vy vz");
+  }
+  auto rows = [](const std::string &file) {
+    std::ifstream in(file);
+    std::vector<std::string> out;
+    std::string line;
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#') out.push_back(line);
+    return out;
+  };
+  const auto run = rows(dir + "/run.txt");
+  const auto rerun = rows(dir + "/rerun.txt");
+  ASSERT_EQ(run.size(), 11U);    // steps 0, 20, ..., 200
+  EXPECT_EQ(run, rerun);
+  // the configuration is not trivial: contacts of both kinds exist
+  EXPECT_NE(run.front().find(' '), std::string::npos);
+  double step, sig, total, pl, ll;
+  ASSERT_EQ(std::sscanf(run.front().c_str(), "%lf %lf %lf %lf %lf", &step, &sig, &total, &pl, &ll), 5);
+  EXPECT_GT(sig, 0.0);
+  EXPECT_GT(pl, 0.0);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (me == 0) std::system(("rm -rf " + dir).c_str());
+}

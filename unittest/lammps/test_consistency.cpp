@@ -1,0 +1,197 @@
+// The same dense bulk + lubricant mixture must give the same trajectory to
+// round-off with newton on and off, on 1 and 2 ranks, and across a
+// write_restart / read_restart split (contact history included).
+#include "lammps_fixture.h"
+
+#include <cmath>
+#include <iostream>
+
+using granlube_test::Lammps;
+
+namespace {
+
+// 4x4x2 bulk spheres (deterministic diameters 0.99..1.03 on a 1.01 lattice, so
+// some overlap) with three lubricant spheres touching each, cohesion on, gravity.
+std::string table_pair()
+{
+  return "pair_style hertz/sjkr dt_check no\npair_coeff * * " + granlube_test::potentials_dir() +
+      "/paper_table2.sjkr bulk lube\n";
+}
+
+// e = 1: no velocity-dependent force, see RestartSplitEqualsContinuousRun
+const std::string kElasticPair = R"(
+pair_style hertz/sjkr dt_check no
+pair_coeff 1 1 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.3
+pair_coeff 1 2 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.1 cohesion 8e4
+pair_coeff 2 2 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.01
+)";
+
+std::string mixture(const std::string &newton, const std::string &pair = table_pair())
+{
+  std::string s = fmt::format(R"(
+units lj
+atom_style sphere
+atom_modify map array
+boundary p p f
+newton {}
+comm_modify vel yes
+region box block 0 4.04 0 4.04 -0.5 4 units box
+create_box 2 box
+)",
+                              newton);
+  const double dirs[3][3] = {{1, 1, 1}, {-1, 1, -1}, {1, -1, -1}};
+  int id = 0;
+  for (int ix = 0; ix < 4; ++ix)
+    for (int iy = 0; iy < 4; ++iy)
+      for (int iz = 0; iz < 2; ++iz) {
+        const double c[3] = {1.01 * ix + 0.5, 1.01 * iy + 0.5, 1.01 * iz + 0.5};
+        const double d = 0.99 + 0.04 * (0.5 + 0.5 * std::sin(++id * 12.9898));
+        s += fmt::format("create_atoms 1 single {} {} {} units box\n", c[0], c[1], c[2]);
+        s += fmt::format("set atom {} diameter {} density 1.9098593171\n", id, d);
+        for (const auto &u : dirs) {
+          const double r = 0.5 * d + 0.049 + 0.0003 * (&u - dirs);
+          const double k = r / std::sqrt(3.0);
+          s += fmt::format("create_atoms 2 single {} {} {} units box remap yes\n", c[0] + k * u[0],
+                           c[1] + k * u[1], c[2] + k * u[2]);
+          s += fmt::format("set atom {} diameter 0.1 density 0.7957747155\n", ++id);
+        }
+      }
+  s += fmt::format(R"(
+velocity all create 0.05 4928459 loop geom
+{}
+neighbor 0.05 bin
+fix 1 all nve/sphere
+fix g all gravity 1.0 vector 0 0 -1
+fix w all wall/reflect zlo EDGE
+timestep 2e-5
+)",
+                   pair);
+  return s;
+}
+
+double scale_of(const std::map<long, std::vector<double>> &v)
+{
+  double m = 0.0;
+  for (const auto &[id, row] : v)
+    for (double c : row) m = std::max(m, std::fabs(c));
+  return m;
+}
+
+constexpr int kSteps = 300;
+// a few hundred steps of a chaotic packing amplify 1e-16 differences; the bound
+// is far below the 1e-3..1e-7 a lost history or an asymmetric force produces
+constexpr double kRoundoff = 1e-9;
+
+}    // namespace
+
+TEST(PairConsistency, NewtonOnEqualsNewtonOff)
+{
+  std::map<long, std::vector<double>> x[2], v[2];
+  const char *newton[2] = {"on", "off"};
+  for (int k = 0; k < 2; ++k) {
+    Lammps lmp;
+    lmp.cmds(mixture(newton[k]));
+    lmp.cmd(fmt::format("run {}", kSteps));
+    x[k] = lmp.gather("xu");
+    v[k] = lmp.gather("v");
+  }
+  ASSERT_EQ(x[0].size(), 128U);
+  EXPECT_LT(granlube_test::max_abs_diff(x[0], x[1]), kRoundoff);
+  EXPECT_LT(granlube_test::max_abs_diff(v[0], v[1]), kRoundoff * scale_of(v[0]));
+  EXPECT_GT(scale_of(v[0]), 0.1);    // the packing moved
+}
+
+// LAMMPS computes the forces of step N with half-step velocities, but the setup
+// of a restarted run uses the full-step velocities of the restart file, so any
+// damping force differs by O(dt) after a restart, in every granular style. With
+// e = 1 (no damping) the forces depend on positions and contact history alone and
+// the split run must agree to round-off; a data file, which has no history,
+// must not.
+TEST(PairConsistency, RestartSplitEqualsContinuousRun)
+{
+  const std::string dir = granlube_test::shared_tempdir();
+  std::map<long, std::vector<double>> whole, split, lost;
+  {
+    Lammps lmp;
+    lmp.cmds(mixture("on", kElasticPair));
+    lmp.cmd(fmt::format("run {}", 2 * kSteps));
+    whole = lmp.gather("xu");
+  }
+  {
+    // a session that redefined the pair style: the history fix ID must not change
+    Lammps lmp;
+    lmp.cmds(mixture("on", "pair_style hertz/sjkr\n" + kElasticPair));
+    lmp.cmd(fmt::format("run {}", kSteps));
+    lmp.cmd("write_restart " + dir + "/half.restart");
+    lmp.cmd("write_data " + dir + "/half.data pair ij");
+  }
+  const std::string fixes = R"(
+comm_modify vel yes
+neighbor 0.05 bin
+fix 1 all nve/sphere
+fix g all gravity 1.0 vector 0 0 -1
+fix w all wall/reflect zlo EDGE
+)";
+  {
+    Lammps lmp;
+    lmp.cmds("atom_modify map array\n");
+    lmp.cmd("read_restart " + dir + "/half.restart");
+    lmp.cmds(fixes);
+    lmp.cmd(fmt::format("run {}", kSteps));
+    split = lmp.gather("xu");
+  }
+  {
+    Lammps lmp;
+    lmp.cmds("units lj\natom_style sphere\natom_modify map array\nboundary p p f\n");
+    lmp.cmds("pair_style hertz/sjkr dt_check no\n");
+    lmp.cmd("read_data " + dir + "/half.data");
+    lmp.cmds(fixes + "timestep 2e-5\n");
+    lmp.cmd(fmt::format("run {}", kSteps));
+    lost = lmp.gather("xu");
+  }
+  const double dev_restart = granlube_test::max_abs_diff(whole, split);
+  const double dev_data = granlube_test::max_abs_diff(whole, lost);
+  EXPECT_LT(dev_restart, kRoundoff);
+  // the data file restarts every contact with zero tangential displacement
+  EXPECT_GT(dev_data, 100 * kRoundoff);
+  std::cerr << "restart split deviation " << dev_restart << ", via data file " << dev_data << "\n";
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (me == 0) std::system(("rm -rf " + dir).c_str());
+}
+
+TEST(ParallelConsistency, TwoRanksEqualOneRank)
+{
+  int nprocs, me;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2 (ctest mpi.two_ranks)";
+  for (const char *newton : {"on", "off"}) {
+    std::map<long, std::vector<double>> many, one;
+    {
+      Lammps lmp(MPI_COMM_WORLD);
+      lmp.cmds(mixture(newton));
+      lmp.cmd(fmt::format("run {}", kSteps));
+      many = lmp.gather("xu");
+    }
+    // rank 0 alone, then its result to everybody
+    std::vector<double> flat;
+    if (me == 0) {
+      Lammps lmp(MPI_COMM_SELF);
+      lmp.cmds(mixture(newton));
+      lmp.cmd(fmt::format("run {}", kSteps));
+      for (const auto &[id, row] : lmp.gather("xu")) {
+        flat.push_back((double) id);
+        flat.insert(flat.end(), row.begin(), row.end());
+      }
+    }
+    int n = (int) flat.size();
+    MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    flat.resize(n);
+    MPI_Bcast(flat.data(), n, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    for (int k = 0; k < n; k += 4) one[(long) flat[k]] = {flat[k + 1], flat[k + 2], flat[k + 3]};
+    ASSERT_EQ(many.size(), 128U);
+    EXPECT_LT(granlube_test::max_abs_diff(many, one), kRoundoff) << "newton " << newton;
+  }
+}

@@ -1,0 +1,297 @@
+// Physics of pair hertz/sjkr in LAMMPS runs: restitution, cohesion, friction,
+// and the cross-check against stock pair granular.
+#include "lammps_fixture.h"
+
+#include "contact_hertz_sjkr.h"
+
+#include <cmath>
+#include <fstream>
+
+using granlube_test::Lammps;
+namespace gc = granlube::contact;
+
+namespace {
+
+constexpr double kKn = 7.1e6;
+constexpr double kKt = 9.1e6;
+constexpr double kLubeMass = 1e-3 / 2.4;    // d = 0.1 at 1/2.4 of the bulk density
+
+// Two-type box (1 bulk d=1 m=1, 2 lube d=0.1), Table 2 restitution and friction.
+std::string two_type_setup(const std::string &cohesion_12 = "0")
+{
+  return fmt::format(R"(
+units lj
+atom_style sphere
+atom_modify map array
+boundary f f f
+comm_modify vel yes
+region box block -5 5 -5 5 -5 5
+create_box 2 box
+pair_style hertz/sjkr dt_check no
+pair_coeff 1 1 kn {0} kt {1} e 0.7 mu 0.3
+pair_coeff 1 2 kn {0} kt {1} e 0.3 mu 0.1 cohesion {2}
+pair_coeff 2 2 kn {0} kt {1} e 0.05 mu 0.01
+neighbor 0.05 bin
+)",
+                     kKn, kKt, cohesion_12);
+}
+
+struct Sphere {
+  int type;
+  double d, m;
+};
+const Sphere kBulk{1, 1.0, 1.0};
+const Sphere kLube{2, 0.1, kLubeMass};
+
+// measured e of a head-on collision in LAMMPS at impact speed v0
+double measured_restitution(const Sphere &a, const Sphere &b, double v0)
+{
+  Lammps lmp;
+  lmp.cmds(two_type_setup());
+  const double gap = 0.01 * std::min(a.d, b.d);
+  const double xb = 0.5 * (a.d + b.d) + gap;
+  lmp.cmds(fmt::format(R"(
+create_atoms {} single 0 0 0
+create_atoms {} single {} 0 0
+set atom 1 diameter {} mass {}
+set atom 2 diameter {} mass {}
+set atom 1 vx {}
+set atom 2 vx {}
+fix 1 all nve/sphere
+)",
+                       a.type, b.type, xb, a.d, a.m, b.d, b.m, 0.5 * v0, -0.5 * v0));
+  const double meff = gc::effective_mass(a.m, b.m);
+  const double reff = gc::effective_radius(0.5 * a.d, 0.5 * b.d);
+  const double th = gc::hertz_contact_time(meff, reff, kKn, v0);
+  // the damping sees the half-step velocity of velocity Verlet: an O(dt/t_H) error
+  const double dt = th / 2000.0;
+  const int steps = (int) ((gap / v0 + 2.0 * th) / dt) + 10;
+  lmp.cmd(fmt::format("timestep {}", dt));
+  lmp.cmd(fmt::format("run {}", steps));
+  const double dist = lmp.eval("x[2]-x[1]");
+  EXPECT_GT(dist, 0.5 * (a.d + b.d)) << "still in contact";
+  return (lmp.eval("vx[2]") - lmp.eval("vx[1]")) / v0;
+}
+
+}    // namespace
+
+TEST(PairHertzSJKR, RestitutionOfTable2Pairs)
+{
+  struct Case {
+    Sphere a, b;
+    double e;
+  } cases[] = {{kBulk, kBulk, 0.7}, {kBulk, kLube, 0.3}, {kLube, kLube, 0.05}};
+  for (const auto &c : cases)
+    for (double v0 : {0.2, 2.0}) {
+      const double e = measured_restitution(c.a, c.b, v0);
+      EXPECT_NEAR(e, c.e, 0.01 * c.e) << "types " << c.a.type << " " << c.b.type << " v0 " << v0;
+    }
+}
+
+TEST(PairHertzSJKR, LubricantSettlesOnFrozenBulkAtForceBalance)
+{
+  const double cval = 8e4;
+  Lammps lmp;
+  lmp.cmds(two_type_setup(fmt::format("{}", cval)));
+  lmp.cmds(fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 2 single 0 0 0.55
+set atom 1 diameter 1.0 mass 1.0
+set atom 2 diameter 0.1 mass {}
+group bed id 1
+group lube id 2
+fix freeze bed freeze
+fix 1 lube nve/sphere
+fix g all gravity 1.0 vector 0 0 -1
+timestep 1e-5
+run 20000
+)",
+                       kLubeMass));
+  const double delta = 0.55 - (lmp.eval("z[2]") - lmp.eval("z[1]"));
+  // independent root of kn sqrt(R* d) d - C A(d) = m g by bisection
+  const double ri = 0.5, rj = 0.05, reff = gc::effective_radius(ri, rj);
+  auto net = [&](double d) {
+    return kKn * std::sqrt(reff * d) * d - cval * gc::lens_area(ri, rj, ri + rj - d) - kLubeMass;
+  };
+  double lo = 1e-6 * reff, hi = 0.2 * reff;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (net(mid) > 0.0 ? hi : lo) = mid;
+  }
+  EXPECT_NEAR(delta, 0.5 * (lo + hi), 1e-6 * delta);
+  EXPECT_NEAR(lmp.eval("vz[2]"), 0.0, 1e-8);
+}
+
+TEST(PairHertzSJKR, PairWithoutCohesionDoesNotAttract)
+{
+  // the same overlap with and without cohesion on pair 1-2: F = kn a delta - C A
+  const double delta = 1e-3;
+  double f[2];
+  for (int k = 0; k < 2; ++k) {
+    Lammps lmp;
+    lmp.cmds(two_type_setup(k ? "8e4" : "0"));
+    lmp.cmds(fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 2 single {} 0 0
+set atom 1 diameter 1.0 mass 1.0
+set atom 2 diameter 0.1 mass {}
+fix 1 all nve/sphere
+run 0
+)",
+                         0.55 - delta, kLubeMass));
+    f[k] = lmp.gather("f")[2][0];
+  }
+  const double reff = gc::effective_radius(0.5, 0.05);
+  const double hertz = kKn * std::sqrt(reff * delta) * delta;
+  EXPECT_NEAR(f[0], hertz, 1e-12 * hertz);
+  EXPECT_NEAR(f[1], hertz - 8e4 * gc::lens_area(0.5, 0.05, 0.55 - delta), 1e-12 * hertz);
+  EXPECT_GT(f[0], 0.0);
+}
+
+TEST(PairHertzSJKR, NormalForcesEqualStockPairGranular)
+{
+  // cohesion 0, mu 0: only the Hertz + restitution damping normal force acts,
+  // which pair granular computes with hertz + damping coeff_restitution
+  const std::string atoms = R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0.97 0.1 0.05
+create_atoms 2 single -0.53 0.02 0.0
+create_atoms 2 single 1.52 0.1 0.08
+create_atoms 1 single 0.45 0.85 -0.1
+set atom 1 diameter 1.0 mass 1.0
+set atom 2 diameter 1.02 mass 1.06
+set atom 3 diameter 0.1 mass 4.1e-4
+set atom 4 diameter 0.1 mass 4.3e-4
+set atom 5 diameter 0.95 mass 0.9
+velocity all create 0.5 4928 mom no rot no
+set atom * omega 0 0 0
+fix 1 all nve/sphere
+run 0
+)";
+  Lammps ours, stock;
+  ours.cmds(R"(
+units lj
+atom_style sphere
+atom_modify map array
+comm_modify vel yes
+region box block -5 5 -5 5 -5 5
+create_box 2 box
+pair_style hertz/sjkr dt_check no
+pair_coeff 1 1 kn 2e6 kt 2e6 e 0.7 mu 0
+pair_coeff 1 2 kn 2e6 kt 2e6 e 0.3 mu 0
+pair_coeff 2 2 kn 2e6 kt 2e6 e 0.05 mu 0
+)");
+  ours.cmds(atoms);
+  stock.cmds(R"(
+units lj
+atom_style sphere
+atom_modify map array
+comm_modify vel yes
+region box block -5 5 -5 5 -5 5
+create_box 2 box
+pair_style granular
+pair_coeff 1 1 hertz 2e6 0.7 damping coeff_restitution tangential linear_nohistory 0 0
+pair_coeff 1 2 hertz 2e6 0.3 damping coeff_restitution tangential linear_nohistory 0 0
+pair_coeff 2 2 hertz 2e6 0.05 damping coeff_restitution tangential linear_nohistory 0 0
+)");
+  stock.cmds(atoms);
+  const auto fa = ours.gather("f");
+  const auto fb = stock.gather("f");
+  double fmax = 0.0;
+  for (const auto &[id, v] : fb)
+    for (double c : v) fmax = std::max(fmax, std::fabs(c));
+  ASSERT_GT(fmax, 1e2);    // the configuration has real contacts
+  EXPECT_LT(granlube_test::max_abs_diff(fa, fb), 1e-12 * fmax);
+}
+
+TEST(PairHertzSJKR, SingleAndVirialMatchTheContactForce)
+{
+  Lammps lmp;
+  lmp.cmds(two_type_setup("8e4"));
+  lmp.cmds(fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 2 single 0.3 0.4 0.2
+set atom 1 diameter 1.0 mass 1.0
+set atom 2 diameter 0.1 mass {}
+compute pl all pair/local force dist
+compute red all reduce sum c_pl[1] inputs local
+compute p all pressure NULL virial
+thermo_style custom step c_red c_p[1] c_p[3] c_p[5]
+fix 1 all nve/sphere
+run 0
+)",
+                       kLubeMass));
+  const double r = std::sqrt(0.3 * 0.3 + 0.4 * 0.4 + 0.2 * 0.2);
+  const double reff = gc::effective_radius(0.5, 0.05);
+  const double delta = 0.55 - r;
+  const double fn = kKn * std::sqrt(reff * delta) * delta - 8e4 * gc::lens_area(0.5, 0.05, r);
+  EXPECT_NEAR(lmp.eval("c_red"), fn, 1e-10 * std::fabs(fn));
+  // pair virial W_ab = dx_a * F_b on atom 1 from atom 2 (dx = x1 - x2), P = W/V
+  const double vol = 1000.0;
+  const double fx = -fn * 0.3 / r, fz = -fn * 0.2 / r;
+  EXPECT_NEAR(lmp.eval("c_p[1]") * vol, -0.3 * fx, 1e-10 * std::fabs(fn));
+  EXPECT_NEAR(lmp.eval("c_p[3]") * vol, -0.2 * fz, 1e-10 * std::fabs(fn));
+  EXPECT_NEAR(lmp.eval("c_p[5]") * vol, -0.3 * fz, 1e-10 * std::fabs(fn));
+}
+
+TEST(PairHertzSJKR, FrictionNeverExceedsCoulombInObliqueImpact)
+{
+  // a spinning bulk sphere grazing another: the tangential force from single()
+  // (compute pair/local p4 = |F_t|) stays within mu |F_n| at every step
+  Lammps lmp;
+  lmp.cmds(two_type_setup());
+  lmp.cmds(R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1.0 0.1 0
+set atom * diameter 1.0 mass 1.0
+set atom 1 vx 0.5 vy 0.4 omega 0 0 20
+set atom 2 vx -0.5
+compute pl all pair/local force p4
+compute fn all reduce max c_pl[1] inputs local
+compute ft all reduce max c_pl[2] inputs local
+variable ratio equal c_ft/(abs(c_fn)+1e-300)
+fix 1 all nve/sphere
+fix check all halt 1 v_ratio > 0.3000000001 error hard
+timestep 2e-6
+run 10000
+)");
+  // the contact happened and friction slowed the spin
+  EXPECT_LT(lmp.gather("omega")[1][2], 19.0);
+  EXPECT_GT(lmp.eval("x[2]-x[1]"), 1.0);
+}
+
+TEST(PairHertzSJKR, TimestepCheckWarnsNamingThePair)
+{
+  const std::string dir = granlube_test::shared_tempdir();
+  const std::string name = dir + "/log.lammps";
+  {
+    Lammps lmp(MPI_COMM_WORLD, name);
+    lmp.cmds(R"(
+units lj
+atom_style sphere
+comm_modify vel yes
+region box block -5 5 -5 5 -5 5
+create_box 2 box
+create_atoms 1 single 0 0 0
+create_atoms 2 single 2 0 0
+set type 1 diameter 1.0 mass 1.0
+set type 2 diameter 0.1 mass 4.17e-4
+pair_style hertz/sjkr dt_check 0.2 vmax 1.0
+pair_coeff 1 1 kn 2e6 kt 2e6 e 0.7 mu 0.3
+pair_coeff 1 2 kn 2e6 kt 2e6 e 0.3 mu 0.1
+pair_coeff 2 2 kn 2e6 kt 2e6 e 0.05 mu 0.01
+timestep 5e-4
+run 0
+)");
+  }
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me != 0) return;    // rank 0 writes the log
+  std::ifstream in(name);
+  std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::system(("rm -rf " + dir).c_str());
+  // lube-lube t_H ~ 6.9e-4 and bulk-lube ~ 8e-4 exceed 5e-4/0.2; bulk-bulk ~ 9.7e-3 does not
+  EXPECT_NE(log.find("of type pair 2 2"), std::string::npos) << log;
+  EXPECT_NE(log.find("of type pair 1 2"), std::string::npos);
+  EXPECT_EQ(log.find("of type pair 1 1"), std::string::npos);
+}
