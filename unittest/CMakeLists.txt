@@ -29,6 +29,9 @@ target_compile_definitions(test_lammps PRIVATE
   GRANLUBE_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials"
   GRANLUBE_LMP="${LAMMPS_EXECUTABLE}")
 add_dependencies(test_lammps granlubeplugin)
+if(GRANLUBE_SANITIZE)
+  target_compile_definitions(test_lammps PRIVATE GRANLUBE_SANITIZE)
+endif()
 
 set(_mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1)
 if(GRANLUBE_SANITIZE)

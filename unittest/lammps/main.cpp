@@ -24,6 +24,14 @@ class FailurePrinter : public ::testing::EmptyTestEventListener {
 
 }    // namespace
 
+#ifdef GRANLUBE_SANITIZE
+// LAMMPS and Open MPI are not instrumented and keep allocations until exit
+extern "C" const char *__asan_default_options()
+{
+  return "detect_leaks=0";
+}
+#endif
+
 int main(int argc, char **argv)
 {
   MPI_Init(&argc, &argv);
