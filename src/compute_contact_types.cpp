@@ -13,9 +13,12 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "contact_hertz_sjkr.h"
+
 #include <cstring>
 
 using namespace LAMMPS_NS;
+namespace gc = granlube::contact;
 
 /* ----------------------------------------------------------------------
    compute ID group-ID contact/types
@@ -109,12 +112,8 @@ void ComputeContactTypes::tally(bool peratom)
       const bool in_i = mask[i] & groupbit;
       const bool in_j = mask[j] & groupbit;
       if (!in_i && !in_j) continue;
-      const double delx = x[i][0] - x[j][0];
-      const double dely = x[i][1] - x[j][1];
-      const double delz = x[i][2] - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum) continue;
+      double rsq;
+      if (!gc::touching(x[i], x[j], radius[i], radius[j], rsq)) continue;
 
       const int ti = type[i] - 1;
       const int tj = type[j] - 1;

@@ -110,12 +110,8 @@ void ComputeCoverageAtom::compute_peratom()
       const bool add_i = (mask[i] & groupbit) && (mask[j] & jgroupbit);
       const bool add_j = (mask[j] & groupbit) && (mask[i] & jgroupbit);
       if (!add_i && !add_j) continue;
-      const double delx = x[i][0] - x[j][0];
-      const double dely = x[i][1] - x[j][1];
-      const double delz = x[i][2] - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum) continue;
+      double rsq;
+      if (!gc::touching(x[i], x[j], radius[i], radius[j], rsq)) continue;
       if (cap) {
         const double r = sqrt(rsq);
         if (add_i) coverage[i] += gc::coverage_cap(radius[i], radius[j], r);

@@ -67,6 +67,16 @@ inline PairConstants make_pair_constants(double kn, double kt, double e, double 
 
 /* ---------- geometry ---------- */
 
+// The contact test shared by the pair style and the computes: r < R_i + R_j.
+// Returns the squared centre distance in rsq.
+inline bool touching(const double *xi, const double *xj, double ri, double rj, double &rsq)
+{
+  const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+  rsq = dx * dx + dy * dy + dz * dz;
+  const double radsum = ri + rj;
+  return rsq < radsum * radsum;
+}
+
 inline double effective_radius(double ri, double rj) { return ri * rj / (ri + rj); }
 
 inline double effective_mass(double mi, double mj) { return mi * mj / (mi + mj); }

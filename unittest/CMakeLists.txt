@@ -45,3 +45,10 @@ add_test(NAME mpi.two_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
                  $<TARGET_FILE:test_lammps> --gtest_filter=Parallel*:Computes*:Pair*)
 set_tests_properties(mpi.two_ranks PROPERTIES LABELS mpi ENVIRONMENT "${_mpi_env}")
+
+# Layer 3: the chute workflow end to end (LAMMPS decks, rerun analysis, CSV, plots)
+if(LAMMPS_EXECUTABLE AND EXISTS /usr/bin/python3)
+  add_test(NAME chute.workflow
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/chute/test_chute_workflow.py ${CMAKE_BINARY_DIR})
+  set_tests_properties(chute.workflow PROPERTIES LABELS workflow ENVIRONMENT "${_mpi_env}" TIMEOUT 900)
+endif()

@@ -1,0 +1,66 @@
+#!/usr/bin/python3
+"""End-to-end test of the chute workflow at CI size: preparation, flow,
+production, rerun analysis and CSV through examples/chute/sweep.py, then
+sanity checks on the numbers, and the driver's refusal of bad parameters.
+
+    test_chute_workflow.py BUILD_DIR
+"""
+import csv
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SWEEP = os.path.join(ROOT, "examples", "chute", "sweep.py")
+
+
+def main(build):
+    failures = []
+
+    def check(cond, what):
+        print(("ok   " if cond else "FAIL ") + what)
+        if not cond:
+            failures.append(what)
+
+    # bad parameters stop before any LAMMPS run, with a message
+    for args, text in ((["--Nr", "-1"], "N_r must be >= 0"), (["--S", "0.5"], "S must be >= 1"),
+                       (["--preset", "huge"], "unknown preset 'huge'")):
+        p = subprocess.run([sys.executable, SWEEP, "--preset", "test", "--cost"] + args,
+                           capture_output=True, text=True)
+        check(p.returncode == 2 and text in p.stderr, "sweep.py {} -> '{}'".format(" ".join(args), text))
+
+    out = os.path.join(build, "chute-test")
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = [sys.executable, SWEEP, "--preset", "test", "--out", out,
+           "--lmp", os.path.join(build, "lmp"), "--plugin", os.path.join(build, "granlubeplugin.so")]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    print(p.stdout[-3000:], p.stderr[-3000:])
+    check(p.returncode == 0, "sweep.py --preset test runs to the end")
+    if p.returncode != 0:
+        return 1
+    rows = list(csv.DictReader(open(os.path.join(out, "results.csv"))))
+    check(len(rows) == 1, "one CSV row per run")
+    r = {k: (float(v) if k not in ("run", "sigma_histo") else v) for k, v in rows[0].items()}
+    # the counts the preparation promised: 32 bulk and N_r = 4 lubricant each
+    check(r["nbulk"] == 32 and r["nlube"] == 128, "no lost atoms (32 bulk, 128 lubricant)")
+    check(0.0 < r["phi_mix"] < 0.74, "0 < <phi> < 0.74 in the flowing layer ({:.3f})".format(r["phi_mix"]))
+    check(r["h"] > 0.0, "flowing layer has a thickness ({:.2f} d_p)".format(r["h"]))
+    check(r["Qflux_mix"] > 0.0, "mixture flows down the incline (flux {:.3g})".format(r["Qflux_mix"]))
+    check(math.isclose(r["sumZ"], 2.0 * r["contacts"], rel_tol=1e-9),
+          "sum of Z over atoms = 2 x contacts ({} vs {})".format(r["sumZ"], 2.0 * r["contacts"]))
+    check(0.0 <= r["sigma"] <= 1.5, "coverage in range ({:.4f})".format(r["sigma"]))
+    for name in ("flow_rate_vs_Nr.png", "velocity_profiles.png", "mu_of_I.png"):
+        check(os.path.exists(os.path.join(out, "plots", name)), "plot " + name)
+    check(os.path.exists(os.path.join(out, r["run"], "snapshot.png")), "side-view snapshot image")
+
+    # resumable: a second call finds everything done and repeats nothing
+    p2 = subprocess.run(cmd, capture_output=True, text=True)
+    check(p2.returncode == 0 and "prepare" not in p2.stdout and "flow" not in p2.stdout.replace("flow_rate", ""),
+          "a finished run is not repeated")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(os.path.abspath(sys.argv[1])))
