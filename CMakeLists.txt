@@ -44,7 +44,9 @@ endif()
 message(STATUS "granlube: LAMMPS headers from ${LAMMPS_SOURCE_DIR}")
 
 # The plugin must use the same MPI as the LAMMPS it is loaded into.
-find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(MPI REQUIRED COMPONENTS C)
+# LAMMPS uses the MPI C API only; skip the deprecated C++ bindings as it does
+add_compile_definitions(OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 
 if(GRANLUBE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -58,7 +60,7 @@ add_library(granlubeplugin MODULE
   src/compute_contact_types.cpp
   src/fix_neigh_history_hertz_sjkr.cpp)
 target_include_directories(granlubeplugin PRIVATE src ${LAMMPS_SOURCE_DIR})
-target_link_libraries(granlubeplugin PRIVATE MPI::MPI_CXX)
+target_link_libraries(granlubeplugin PRIVATE MPI::MPI_C)
 target_compile_options(granlubeplugin PRIVATE -Wall -Wextra)
 set_target_properties(granlubeplugin PROPERTIES PREFIX "" SUFFIX ".so"
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -23,7 +23,7 @@ add_executable(test_lammps
   lammps/test_computes.cpp
   lammps/test_consistency.cpp)
 target_include_directories(test_lammps PRIVATE ${CMAKE_SOURCE_DIR}/src ${LAMMPS_SOURCE_DIR})
-target_link_libraries(test_lammps PRIVATE ${LAMMPS_LIBRARY} MPI::MPI_CXX GTest::gtest)
+target_link_libraries(test_lammps PRIVATE ${LAMMPS_LIBRARY} MPI::MPI_C GTest::gtest)
 target_compile_definitions(test_lammps PRIVATE
   GRANLUBE_PLUGIN="$<TARGET_FILE:granlubeplugin>"
   GRANLUBE_POTENTIALS="${CMAKE_SOURCE_DIR}/potentials"
@@ -47,7 +47,8 @@ add_test(NAME mpi.two_ranks
 set_tests_properties(mpi.two_ranks PROPERTIES LABELS mpi ENVIRONMENT "${_mpi_env}")
 
 # Layer 3: the chute workflow end to end (LAMMPS decks, rerun analysis, CSV, plots)
-if(LAMMPS_EXECUTABLE AND EXISTS /usr/bin/python3)
+# (not with sanitizers: an instrumented plugin cannot load into the plain lmp)
+if(LAMMPS_EXECUTABLE AND EXISTS /usr/bin/python3 AND NOT GRANLUBE_SANITIZE)
   add_test(NAME chute.workflow
            COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/chute/test_chute_workflow.py ${CMAKE_BINARY_DIR})
   set_tests_properties(chute.workflow PROPERTIES LABELS workflow ENVIRONMENT "${_mpi_env}" TIMEOUT 900)
