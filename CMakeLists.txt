@@ -15,6 +15,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(GRANLUBE_TESTS "Build the GoogleTest suite" ON)
+option(GRANLUBE_BENCHMARKS "Build the Google Benchmark kernel micro-benchmark (bench/)" ON)
 option(GRANLUBE_SANITIZE "Build plugin and tests with AddressSanitizer + UBSan" OFF)
 set(LAMMPS_SOURCE_DIR "" CACHE PATH
     "LAMMPS src/ directory to compile against; empty: fetch and build the pinned LAMMPS (tools/get-lammps)")
@@ -68,6 +69,17 @@ set_target_properties(granlubeplugin PROPERTIES PREFIX "" SUFFIX ".so"
 if(LAMMPS_EXECUTABLE)
   file(CREATE_LINK ${LAMMPS_EXECUTABLE} ${CMAKE_BINARY_DIR}/lmp SYMBOLIC)
   message(STATUS "granlube: build/lmp -> ${LAMMPS_EXECUTABLE}")
+endif()
+
+if(GRANLUBE_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_kernel bench/kernel_bench.cpp)
+    target_include_directories(bench_kernel PRIVATE src)
+    target_link_libraries(bench_kernel PRIVATE benchmark::benchmark)
+  else()
+    message(STATUS "granlube: Google Benchmark not found, bench_kernel not built")
+  endif()
 endif()
 
 if(GRANLUBE_TESTS)

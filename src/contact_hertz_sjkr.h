@@ -8,6 +8,14 @@
 
 #include <cmath>
 
+// the per-contact kernel is large for the inliner's taste; inlining it into the
+// pair loop lets the compiler drop outputs the caller does not use
+#if defined(__GNUC__)
+#define GRANLUBE_HOT_INLINE inline __attribute__((always_inline))
+#else
+#define GRANLUBE_HOT_INLINE inline
+#endif
+
 namespace granlube {
 namespace contact {
 
@@ -84,19 +92,18 @@ inline double effective_mass(double mi, double mj) { return mi * mj / (mi + mj);
 // Area of the lens where two spheres of radii ri, rj overlap at centre distance r
 // (the circle of intersection): (pi/4)((ri+rj)^2 - r^2)(r^2 - (ri-rj)^2)/r^2.
 // Zero when the spheres do not touch or one lies wholly inside the other.
-inline double lens_area(double ri, double rj, double r)
+// The same from the squared distance and its inverse (the pair loop has both).
+inline double lens_area_rsq(double ri, double rj, double rsq, double inv_rsq)
 {
   const double sum = ri + rj;
   const double diff = ri - rj;
-  const double rsq = r * r;
   if (rsq >= sum * sum || rsq <= diff * diff) return 0.0;
-  return 0.25 * pi * (sum * sum - rsq) * (rsq - diff * diff) / rsq;
+  return 0.25 * pi * (sum * sum - rsq) * (rsq - diff * diff) * inv_rsq;
 }
 
-// SJKR cohesive force magnitude C*A (attractive)
-inline double sjkr_force(double cohesion, double ri, double rj, double r)
+inline double lens_area(double ri, double rj, double r)
 {
-  return cohesion * lens_area(ri, rj, r);
+  return lens_area_rsq(ri, rj, r * r, 1.0 / (r * r));
 }
 
 // Fraction of the surface of sphere i covered by the projected circle of j
@@ -149,7 +156,7 @@ struct ContactOutput {
 // projected onto the tangent plane when update_history is true.
 // The result is exactly antisymmetric under swapping i and j (dx, vr and history
 // negated), so newton on and off agree to round-off.
-inline void hertz_sjkr_contact(const PairConstants &c, const ContactInput &in, double *history,
+GRANLUBE_HOT_INLINE void hertz_sjkr_contact(const PairConstants &c, const ContactInput &in, double *history,
                                double dt, bool update_history, bool tangential_reduce,
                                ContactOutput &out)
 {
@@ -164,7 +171,8 @@ inline void hertz_sjkr_contact(const PairConstants &c, const ContactInput &in, d
   // normal: Hertz + restitution damping
   const double vn = in.vr[0] * n[0] + in.vr[1] * n[1] + in.vr[2] * n[2];
   const double fn_ref = c.kn * a * delta - c.damp_n * sqrt_am * vn;
-  const double f_coh = (c.cohesion > 0.0) ? sjkr_force(c.cohesion, in.ri, in.rj, r) : 0.0;
+  const double f_coh =
+      (c.cohesion > 0.0) ? c.cohesion * lens_area_rsq(in.ri, in.rj, in.rsq, rinv * rinv) : 0.0;
   const double fn_total = fn_ref - f_coh;
 
   // relative surface velocity at the contact point, lever arm R - delta/2

@@ -112,21 +112,6 @@ PairHertzSJKR::~PairHertzSJKR()
 
 /* ---------------------------------------------------------------------- */
 
-double PairHertzSJKR::effective_mass(int i, int j) const
-{
-  double mi = atom->rmass[i];
-  double mj = atom->rmass[j];
-  if (fix_rigid) {
-    if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
-    if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
-  }
-  const int *mask = atom->mask;
-  // a frozen partner acts as an infinite mass
-  if (mask[i] & freeze_group_bit) return mj;
-  if (mask[j] & freeze_group_bit) return mi;
-  return gc::effective_mass(mi, mj);
-}
-
 /* ---------------------------------------------------------------------- */
 
 void PairHertzSJKR::compute(int eflag, int vflag)
@@ -150,6 +135,14 @@ void PairHertzSJKR::compute(int eflag, int vflag)
     comm->forward_comm(this);
   }
 
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  const int freeze_bit = freeze_group_bit;
+  const double *mrigid = fix_rigid ? mass_rigid : nullptr;
+  const gc::PairConstants *pc = constants;
+  const int stride = atom_ntypes + 1;
+  const double dt_local = dt;
+  const bool reduce = tangential_reduce;
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
@@ -167,9 +160,6 @@ void PairHertzSJKR::compute(int eflag, int vflag)
   int **firstneigh = list->firstneigh;
   int **firsttouch = fix_history->firstflag;
   double **firsthistory = fix_history->firstvalue;
-
-  gc::ContactInput in;
-  gc::ContactOutput out;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -202,38 +192,48 @@ void PairHertzSJKR::compute(int eflag, int vflag)
       }
       touch[jj] = 1;
 
+      // declared per contact so that the compiler drops the outputs not used here
+      gc::ContactInput in;
+      gc::ContactOutput out;
       in.dx[0] = delx;
       in.dx[1] = dely;
       in.dx[2] = delz;
       in.rsq = rsq;
       in.ri = radi;
       in.rj = radj;
-      in.meff = effective_mass(i, j);
+      in.meff = effective_mass(i, j, rmass, mask, freeze_bit, mrigid);
       for (int k = 0; k < 3; k++) {
         in.vr[k] = v[i][k] - v[j][k];
         in.wi[k] = omega[i][k];
         in.wj[k] = omega[j][k];
       }
-      gc::hertz_sjkr_contact(pair_constants(itype, type[j]), in, history, dt, update_history,
-                             tangential_reduce, out);
+      gc::hertz_sjkr_contact(pc[itype * stride + type[j]], in, history, dt_local, update_history,
+                             reduce, out);
 
-      const double fx = factor_lj * out.f[0];
-      const double fy = factor_lj * out.f[1];
-      const double fz = factor_lj * out.f[2];
+      // special bonds between spheres are rare: scale only when they apply
+      if (factor_lj != 1.0)
+        for (int k = 0; k < 3; k++) {
+          out.f[k] *= factor_lj;
+          out.torque_i[k] *= factor_lj;
+          out.torque_j[k] *= factor_lj;
+        }
+      const double fx = out.f[0];
+      const double fy = out.f[1];
+      const double fz = out.f[2];
       f[i][0] += fx;
       f[i][1] += fy;
       f[i][2] += fz;
-      torque[i][0] += factor_lj * out.torque_i[0];
-      torque[i][1] += factor_lj * out.torque_i[1];
-      torque[i][2] += factor_lj * out.torque_i[2];
+      torque[i][0] += out.torque_i[0];
+      torque[i][1] += out.torque_i[1];
+      torque[i][2] += out.torque_i[2];
 
       if (newton_pair || j < nlocal) {
         f[j][0] -= fx;
         f[j][1] -= fy;
         f[j][2] -= fz;
-        torque[j][0] += factor_lj * out.torque_j[0];
-        torque[j][1] += factor_lj * out.torque_j[1];
-        torque[j][2] += factor_lj * out.torque_j[2];
+        torque[j][0] += out.torque_j[0];
+        torque[j][1] += out.torque_j[1];
+        torque[j][2] += out.torque_j[2];
       }
 
       if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
@@ -737,7 +737,8 @@ double PairHertzSJKR::single(int i, int j, int itype, int jtype, double rsq, dou
   in.rsq = rsq;
   in.ri = radi;
   in.rj = radj;
-  in.meff = effective_mass(i, j);
+  in.meff = effective_mass(i, j, atom->rmass, atom->mask, freeze_group_bit,
+                           fix_rigid ? mass_rigid : nullptr);
   gc::ContactOutput out;
   gc::hertz_sjkr_contact(pair_constants(itype, jtype), in, history, dt, false, tangential_reduce,
                          out);

@@ -69,7 +69,23 @@ class PairHertzSJKR : public Pair {
   void check_values(const std::string &, double, double, double, double, double);
   void read_file(const char *, int, char **);
   void check_timestep();
-  double effective_mass(int, int) const;
+  // m* of a pair; a frozen partner counts as infinitely heavy, a rigid-body
+  // member has its body's mass (mass_rigid > 0). Arguments are locals of the
+  // caller, so the pair loop does not reload members after every force store.
+  static double effective_mass(int i, int j, const double *rmass, const int *mask,
+                               int freeze_bit, const double *mass_rigid)
+  {
+    double mi = rmass[i], mj = rmass[j];
+    if (mass_rigid) {
+      if (mass_rigid[i] > 0.0) mi = mass_rigid[i];
+      if (mass_rigid[j] > 0.0) mj = mass_rigid[j];
+    }
+    if (freeze_bit) {
+      if (mask[i] & freeze_bit) return mj;
+      if (mask[j] & freeze_bit) return mi;
+    }
+    return granlube::contact::effective_mass(mi, mj);
+  }
   const granlube::contact::PairConstants &pair_constants(int itype, int jtype) const
   {
     return constants[itype * (atom_ntypes + 1) + jtype];

@@ -1,0 +1,164 @@
+#!/usr/bin/python3
+"""granlube benchmark suite: hertz/sjkr against stock LAMMPS granular styles on
+the study's bidisperse chute (S = 10), as ratios measured in one invocation.
+
+    bench/run_benchmarks.py [--repeats 3] [--steps 2000] [--configs 20 100 300]
+
+1. Prepares the configurations once (the chute decks, packed, then flowing) and
+   stores them as restart files in bench/configs/, so every contender runs the
+   identical system.
+2. On each configuration runs, alternating and repeated, hertz/sjkr with and
+   without cohesion, pair granular (hertz + coeff_restitution + mindlin) and
+   gran/hertz/history; then hertz/sjkr with neighbor bin against multi, and 1
+   against 2 MPI ranks on the N_r = 100 configuration.
+3. Reports Matom-steps/s and the Pair and Neigh times of LAMMPS' timing
+   breakdown (median of the repeats) and their ratios to pair granular, as a
+   Markdown table (bench/results/benchmarks.md); runs bench_kernel (Google
+   Benchmark) for ns per contact.
+"""
+
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+CHUTE = os.path.join(ROOT, "examples", "chute")
+# N_r -> bulk spheres: the N_r = 20 cell is the study's 5 x 5 x 7 d_p one
+# (4,200 atoms); the larger N_r use fewer bulk spheres to keep preparation short
+CONFIGS = {20: 200, 100: 100, 300: 50}
+STYLES = ["sjkr", "sjkr_dry", "granular", "hertz_history"]
+
+
+def env():
+    e = dict(os.environ)
+    e["OMP_NUM_THREADS"] = "1"
+    if os.geteuid() == 0:
+        e["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
+        e["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
+    return e
+
+
+def lammps(args, lmp, np_=1, cwd=HERE):
+    cmd = (["mpirun", "-np", str(np_), "--oversubscribe"] if np_ > 1 else []) + [lmp] + args
+    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=env())
+    if p.returncode != 0:
+        sys.stderr.write(p.stdout[-4000:] + p.stderr[-2000:])
+        raise SystemExit("run_benchmarks: LAMMPS failed: " + " ".join(cmd))
+    return p.stdout
+
+
+def prepare(nr, lmp, plugin):
+    cfg = os.path.join(HERE, "configs", "nr{}.restart".format(nr))
+    if os.path.exists(cfg):
+        return cfg
+    work = os.path.join(HERE, "configs", "prep_nr{}".format(nr))
+    os.makedirs(work, exist_ok=True)
+    print("preparing N_r = {} ({} bulk spheres) ...".format(nr, CONFIGS[nr]), flush=True)
+    if not os.path.exists(os.path.join(work, "prepared.restart")):
+        lammps(["-in", os.path.join(CHUTE, "in.prepare"), "-var", "plugin", plugin,
+                "-var", "deckdir", CHUTE, "-var", "out", work, "-var", "Nr", str(nr),
+                "-var", "S", "10", "-var", "nbulk", str(CONFIGS[nr]),
+                "-var", "table", os.path.join(ROOT, "potentials", "paper_table2.sjkr"),
+                "-var", "g_prep", "10", "-var", "settle_max", "2", "-var", "settle_block", "0.5",
+                "-var", "settle_tol", "1e-4", "-log", os.path.join(work, "log.lammps")], lmp)
+    # then flow for 0.2 time units so the configuration is a flowing one
+    lammps(["-in", "in.bench", "-var", "plugin", plugin, "-var", "deckdir", CHUTE,
+            "-var", "config", os.path.join(work, "prepared.restart"), "-var", "style", "sjkr",
+            "-var", "mode", "dynamic", "-var", "steps", "20000", "-var", "save", "1", "-var", "write", cfg,
+            "-log", "none"], lmp)
+    return cfg
+
+
+TIMING = re.compile(r"^(Pair|Neigh|Comm|Modify)\s*\|\s*([0-9.eE+-]+)\s*\|\s*([0-9.eE+-]+)")
+PERF = re.compile(r"Performance:.*?([0-9.]+) Matom-step/s")
+LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+
+
+def measure(cfg, style, lmp, plugin, steps, neigh="multi", np_=1):
+    out = lammps(["-in", "in.bench", "-var", "plugin", plugin, "-var", "deckdir", CHUTE,
+                  "-var", "config", cfg, "-var", "style", style, "-var", "neigh", neigh,
+                  "-var", "steps", str(steps), "-log", "none"], lmp, np_)
+    # the last run's block: the timed run after the warm-up
+    block = out[out.rfind("Loop time of"):]
+    loop = LOOP.search(block)
+    perf = PERF.search(block)
+    times = {m.group(1): float(m.group(3)) for m in map(TIMING.match, block.splitlines()) if m}
+    return dict(loop=float(loop.group(1)), atoms=int(loop.group(4)),
+                matom=float(perf.group(1)), pair=times["Pair"], neigh=times["Neigh"])
+
+
+def median_of(runs, key):
+    return statistics.median(r[key] for r in runs)
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--steps", type=int, default=2000)
+    ap.add_argument("--configs", type=int, nargs="+", default=sorted(CONFIGS))
+    ap.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
+    ap.add_argument("--plugin", default=os.path.join(ROOT, "build", "granlubeplugin.so"))
+    ap.add_argument("--no-mpi", action="store_true", help="skip the 1 vs 2 ranks comparison")
+    a = ap.parse_args(argv)
+    for nr in a.configs:
+        if nr not in CONFIGS:
+            raise SystemExit("run_benchmarks: no configuration for N_r = {} (have {})".format(
+                nr, sorted(CONFIGS)))
+    os.makedirs(os.path.join(HERE, "configs"), exist_ok=True)
+    os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
+    lines = ["| N_r | atoms | contender | Matom-steps/s | Pair s | Neigh s | Pair / granular | Pair / gran/hertz/history |",
+             "|---|---|---|---|---|---|---|---|"]
+    for nr in a.configs:
+        cfg = prepare(nr, a.lmp, a.plugin)
+        runs = {s: [] for s in STYLES}
+        for rep in range(a.repeats):
+            for s in STYLES:    # alternating, so drifts of the machine hit all alike
+                runs[s].append(measure(cfg, s, a.lmp, a.plugin, a.steps))
+                print("N_r {} repeat {} {:14s} pair {:.3f} s".format(nr, rep + 1, s, runs[s][-1]["pair"]),
+                      flush=True)
+        ref = median_of(runs["granular"], "pair")
+        ref_hh = median_of(runs["hertz_history"], "pair")
+        for s in STYLES:
+            pair = median_of(runs[s], "pair")
+            lines.append("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.2f} |".format(
+                nr, runs[s][0]["atoms"], s, median_of(runs[s], "matom"), pair,
+                median_of(runs[s], "neigh"), pair / ref, pair / ref_hh))
+        # neighbor bin against multi for hertz/sjkr
+        nb = {"multi": [], "bin": []}
+        for rep in range(a.repeats):
+            for n in nb:
+                nb[n].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, neigh=n))
+        for n in nb:
+            lines.append("| {} | {} | sjkr, neighbor {} | {:.3f} | {:.3f} | {:.3f} | | |".format(
+                nr, nb[n][0]["atoms"], n, median_of(nb[n], "matom"), median_of(nb[n], "pair"),
+                median_of(nb[n], "neigh")))
+    mpi_lines = []
+    if not a.no_mpi and 100 in a.configs:
+        cfg = prepare(100, a.lmp, a.plugin)
+        ranks = {1: [], 2: []}
+        for rep in range(a.repeats):
+            for np_ in ranks:
+                ranks[np_].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, np_=np_))
+        t1, t2 = median_of(ranks[1], "loop"), median_of(ranks[2], "loop")
+        mpi_lines = ["", "| N_r = 100, hertz/sjkr, multi | loop time s | speed-up |", "|---|---|---|",
+                     "| 1 rank | {:.3f} | 1.00 |".format(t1), "| 2 ranks | {:.3f} | {:.2f} |".format(t2, t1 / t2)]
+    kernel = []
+    bench_kernel = os.path.join(ROOT, "build", "bench_kernel")
+    if os.path.exists(bench_kernel):
+        p = subprocess.run([bench_kernel, "--benchmark_repetitions=3",
+                            "--benchmark_report_aggregates_only=true"], capture_output=True, text=True)
+        kernel = ["", "```", p.stdout.strip(), "```"]
+    text = "\n".join(lines + mpi_lines + kernel) + "\n"
+    path = os.path.join(HERE, "results", "benchmarks.md")
+    open(path, "w").write(text)
+    print(text)
+    print("written: " + path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
