@@ -63,6 +63,21 @@ add_library(granlubeplugin MODULE
 target_include_directories(granlubeplugin PRIVATE src ${LAMMPS_SOURCE_DIR})
 target_link_libraries(granlubeplugin PRIVATE MPI::MPI_C)
 target_compile_options(granlubeplugin PRIVATE -Wall -Wextra)
+
+# hertz/sjkr/omp needs the OPENMP package in the LAMMPS it is loaded into (its
+# ThrOMP symbols); the pinned build has it. Off for a LAMMPS without it.
+set(_omp_default OFF)
+if(EXISTS ${LAMMPS_SOURCE_DIR}/OPENMP/thr_omp.h)
+  set(_omp_default ON)
+endif()
+option(GRANLUBE_OPENMP "Build hertz/sjkr/omp (host LAMMPS needs PKG_OPENMP)" ${_omp_default})
+if(GRANLUBE_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  target_sources(granlubeplugin PRIVATE src/pair_hertz_sjkr_omp.cpp)
+  target_include_directories(granlubeplugin PRIVATE ${LAMMPS_SOURCE_DIR}/OPENMP)
+  target_compile_definitions(granlubeplugin PRIVATE GRANLUBE_OPENMP LMP_OPENMP)
+  target_link_libraries(granlubeplugin PRIVATE OpenMP::OpenMP_CXX)
+endif()
 set_target_properties(granlubeplugin PROPERTIES PREFIX "" SUFFIX ".so"
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

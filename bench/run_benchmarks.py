@@ -10,7 +10,8 @@ the study's bidisperse chute (S = 10), as ratios measured in one invocation.
 2. On each configuration runs, alternating and repeated, hertz/sjkr with and
    without cohesion, pair granular (hertz + coeff_restitution + mindlin) and
    gran/hertz/history; then hertz/sjkr with neighbor bin against multi, and 1
-   against 2 MPI ranks on the N_r = 100 configuration.
+   against 2 MPI ranks and hertz/sjkr/omp on 1 against 2 threads on the N_r = 100
+   configuration.
 3. Reports Matom-steps/s and the Pair and Neigh times of LAMMPS' timing
    breakdown (median of the repeats) and their ratios to pair granular, as a
    Markdown table (bench/results/benchmarks.md); runs bench_kernel (Google
@@ -78,8 +79,9 @@ PERF = re.compile(r"Performance:.*?([0-9.]+) Matom-step/s")
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 
 
-def measure(cfg, style, lmp, plugin, steps, neigh="multi", np_=1):
-    out = lammps(["-in", "in.bench", "-var", "plugin", plugin, "-var", "deckdir", CHUTE,
+def measure(cfg, style, lmp, plugin, steps, neigh="multi", np_=1, threads=0):
+    omp = ["-sf", "omp", "-pk", "omp", str(threads)] if threads else []
+    out = lammps(omp + ["-in", "in.bench", "-var", "plugin", plugin, "-var", "deckdir", CHUTE,
                   "-var", "config", cfg, "-var", "style", style, "-var", "neigh", neigh,
                   "-var", "steps", str(steps), "-log", "none"], lmp, np_)
     # the last run's block: the timed run after the warm-up
@@ -144,8 +146,19 @@ def main(argv):
             for np_ in ranks:
                 ranks[np_].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, np_=np_))
         t1, t2 = median_of(ranks[1], "loop"), median_of(ranks[2], "loop")
-        mpi_lines = ["", "| N_r = 100, hertz/sjkr, multi | loop time s | speed-up |", "|---|---|---|",
-                     "| 1 rank | {:.3f} | 1.00 |".format(t1), "| 2 ranks | {:.3f} | {:.2f} |".format(t2, t1 / t2)]
+        threads = {1: [], 2: []}
+        for rep in range(a.repeats):
+            for nt in threads:
+                threads[nt].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, threads=nt))
+        p1, p2 = median_of(ranks[1], "pair"), median_of(ranks[2], "pair")
+        o1, o2 = median_of(threads[1], "loop"), median_of(threads[2], "loop")
+        q1, q2 = median_of(threads[1], "pair"), median_of(threads[2], "pair")
+        mpi_lines = ["", "| N_r = 100, hertz/sjkr, multi | loop s | loop speed-up | Pair s | Pair speed-up |",
+                     "|---|---|---|---|---|",
+                     "| 1 MPI rank | {:.3f} | 1.00 | {:.3f} | 1.00 |".format(t1, p1),
+                     "| 2 MPI ranks | {:.3f} | {:.2f} | {:.3f} | {:.2f} |".format(t2, t1 / t2, p2, p1 / p2),
+                     "| hertz/sjkr/omp, 1 thread | {:.3f} | 1.00 | {:.3f} | 1.00 |".format(o1, q1),
+                     "| hertz/sjkr/omp, 2 threads | {:.3f} | {:.2f} | {:.3f} | {:.2f} |".format(o2, o1 / o2, q2, q1 / q2)]
     kernel = []
     bench_kernel = os.path.join(ROOT, "build", "bench_kernel")
     if os.path.exists(bench_kernel):

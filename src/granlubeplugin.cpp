@@ -8,6 +8,9 @@
 #include "compute_coverage_atom.h"
 #include "fix_neigh_history_hertz_sjkr.h"
 #include "pair_hertz_sjkr.h"
+#ifdef GRANLUBE_OPENMP
+#include "pair_hertz_sjkr_omp.h"
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -15,6 +18,13 @@ static Pair *hertz_sjkr_creator(LAMMPS *lmp)
 {
   return new PairHertzSJKR(lmp);
 }
+
+#ifdef GRANLUBE_OPENMP
+static Pair *hertz_sjkr_omp_creator(LAMMPS *lmp)
+{
+  return new PairHertzSJKROMP(lmp);
+}
+#endif
 
 static Compute *coverage_atom_creator(LAMMPS *lmp, int narg, char **arg)
 {
@@ -44,6 +54,13 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.info = "granlube: Hertz + restitution damping + history friction + SJKR cohesion";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &hertz_sjkr_creator;
   (*register_plugin)(&plugin, lmp);
+
+#ifdef GRANLUBE_OPENMP
+  plugin.name = "hertz/sjkr/omp";
+  plugin.info = "granlube: hertz/sjkr with OpenMP threads";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &hertz_sjkr_omp_creator;
+  (*register_plugin)(&plugin, lmp);
+#endif
 
   plugin.style = "compute";
   plugin.name = "coverage/atom";

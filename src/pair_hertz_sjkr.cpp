@@ -7,6 +7,7 @@
 ------------------------------------------------------------------------- */
 
 #include "pair_hertz_sjkr.h"
+#include "pair_hertz_sjkr_eval.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -120,125 +121,32 @@ void PairHertzSJKR::compute(int eflag, int vflag)
 
   const bool update_history = (update->setupflag == 0);
 
-  // rigid-body masses for owned and ghost atoms, refreshed on reneighboring
-  if (fix_rigid && neighbor->ago == 0) {
-    int tmp;
-    int *body = (int *) fix_rigid->extract("body", tmp);
-    auto *mass_body = (double *) fix_rigid->extract("masstotal", tmp);
-    if (atom->nmax > nmax) {
-      memory->destroy(mass_rigid);
-      nmax = atom->nmax;
-      memory->create(mass_rigid, nmax, "pair:mass_rigid");
-    }
-    for (int i = 0; i < atom->nlocal; i++)
-      mass_rigid[i] = (body[i] >= 0) ? mass_body[body[i]] : 0.0;
-    comm->forward_comm(this);
+  refresh_rigid_masses();
+
+  eval(0, list->inum, atom->f, atom->torque, update_history,
+       [this](int i, int j, int nlocal, int newton_pair, double fx, double fy, double fz,
+              double delx, double dely, double delz) {
+         ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
+       });
+}
+
+/* ----------------------------------------------------------------------
+   rigid-body masses for owned and ghost atoms, refreshed on reneighboring
+------------------------------------------------------------------------- */
+
+void PairHertzSJKR::refresh_rigid_masses()
+{
+  if (!fix_rigid || neighbor->ago != 0) return;
+  int tmp;
+  int *body = (int *) fix_rigid->extract("body", tmp);
+  auto *mass_body = (double *) fix_rigid->extract("masstotal", tmp);
+  if (atom->nmax > nmax) {
+    memory->destroy(mass_rigid);
+    nmax = atom->nmax;
+    memory->create(mass_rigid, nmax, "pair:mass_rigid");
   }
-
-  const double *rmass = atom->rmass;
-  const int *mask = atom->mask;
-  const int freeze_bit = freeze_group_bit;
-  const double *mrigid = fix_rigid ? mass_rigid : nullptr;
-  const gc::PairConstants *pc = constants;
-  const int stride = atom_ntypes + 1;
-  const double dt_local = dt;
-  const bool reduce = tangential_reduce;
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
-  const double *radius = atom->radius;
-  const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  const double *special_lj = force->special_lj;
-
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  int **firsttouch = fix_history->firstflag;
-  double **firsthistory = fix_history->firstvalue;
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double radi = radius[i];
-    const int itype = type[i];
-    int *touch = firsttouch[i];
-    double *allhistory = firsthistory[i];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-
-    for (int jj = 0; jj < jnum; jj++) {
-      int j = jlist[jj];
-      const double factor_lj = special_lj[sbmask(j)];
-      j &= NEIGHMASK;
-      if (factor_lj == 0.0) continue;
-
-      const double delx = xi - x[j][0];
-      const double dely = yi - x[j][1];
-      const double delz = zi - x[j][2];
-      const double rsq = delx * delx + dely * dely + delz * delz;
-      const double radj = radius[j];
-      const double radsum = radi + radj;
-      double *history = &allhistory[3 * jj];
-
-      if (rsq >= radsum * radsum) {
-        touch[jj] = 0;
-        history[0] = history[1] = history[2] = 0.0;
-        continue;
-      }
-      touch[jj] = 1;
-
-      // declared per contact so that the compiler drops the outputs not used here
-      gc::ContactInput in;
-      gc::ContactOutput out;
-      in.dx[0] = delx;
-      in.dx[1] = dely;
-      in.dx[2] = delz;
-      in.rsq = rsq;
-      in.ri = radi;
-      in.rj = radj;
-      in.meff = effective_mass(i, j, rmass, mask, freeze_bit, mrigid);
-      for (int k = 0; k < 3; k++) {
-        in.vr[k] = v[i][k] - v[j][k];
-        in.wi[k] = omega[i][k];
-        in.wj[k] = omega[j][k];
-      }
-      gc::hertz_sjkr_contact(pc[itype * stride + type[j]], in, history, dt_local, update_history,
-                             reduce, out);
-
-      // special bonds between spheres are rare: scale only when they apply
-      if (factor_lj != 1.0)
-        for (int k = 0; k < 3; k++) {
-          out.f[k] *= factor_lj;
-          out.torque_i[k] *= factor_lj;
-          out.torque_j[k] *= factor_lj;
-        }
-      const double fx = out.f[0];
-      const double fy = out.f[1];
-      const double fz = out.f[2];
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
-      torque[i][0] += out.torque_i[0];
-      torque[i][1] += out.torque_i[1];
-      torque[i][2] += out.torque_i[2];
-
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-        torque[j][0] += out.torque_j[0];
-        torque[j][1] += out.torque_j[1];
-        torque[j][2] += out.torque_j[2];
-      }
-
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
-    }
-  }
+  for (int i = 0; i < atom->nlocal; i++) mass_rigid[i] = (body[i] >= 0) ? mass_body[body[i]] : 0.0;
+  comm->forward_comm(this);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -64,6 +64,10 @@ class PairHertzSJKR : public Pair {
   double *onerad_dynamic, *onerad_frozen;
   double *maxrad_dynamic, *maxrad_frozen;
 
+  template <class Tally>
+  void eval(int iifrom, int iito, double **f, double **torque, bool update_history, Tally &&tally);
+
+  void refresh_rigid_masses();
   void allocate();
   void set_pair(int, int, double, double, double, double, double);
   void check_values(const std::string &, double, double, double, double, double);

@@ -3,6 +3,8 @@
 #include "lammps_fixture.h"
 
 #include "contact_hertz_sjkr.h"
+#include "force.h"
+#include "pair.h"
 
 #include <cmath>
 #include <fstream>
@@ -294,4 +296,26 @@ run 0
   EXPECT_NE(log.find("of type pair 2 2"), std::string::npos) << log;
   EXPECT_NE(log.find("of type pair 1 2"), std::string::npos);
   EXPECT_EQ(log.find("of type pair 1 1"), std::string::npos);
+}
+
+TEST(PairHertzSJKR, ExtractGivesTheTypePairTables)
+{
+  Lammps lmp;
+  lmp.cmds(two_type_setup("8e4"));
+  int dim = -1;
+  auto *pair = lmp.get()->force->pair;
+  auto **mu = (double **) pair->extract("mu", dim);
+  ASSERT_NE(mu, nullptr);
+  EXPECT_EQ(dim, 2);
+  EXPECT_EQ(mu[1][1], 0.3);
+  EXPECT_EQ(mu[1][2], 0.1);
+  EXPECT_EQ(mu[2][1], 0.1);    // symmetric
+  auto **e = (double **) pair->extract("e", dim);
+  EXPECT_EQ(e[2][2], 0.05);
+  auto **c = (double **) pair->extract("cohesion", dim);
+  EXPECT_EQ(c[1][2], 8e4);
+  EXPECT_EQ(c[1][1], 0.0);
+  auto **kn = (double **) pair->extract("kn", dim);
+  EXPECT_EQ(kn[1][2], kKn);
+  EXPECT_EQ(pair->extract("no_such_table", dim), nullptr);
 }

@@ -1,0 +1,130 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   granlube: the pair loop of hertz/sjkr, shared by the serial style and
+   hertz/sjkr/omp. Runs ilist[iifrom..iito) and adds forces and torques into
+   f and torque (the atom arrays, or a thread's own copies); tally(...) is
+   called for the virial when evflag is set.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_HERTZ_SJKR_EVAL_H
+#define LMP_PAIR_HERTZ_SJKR_EVAL_H
+
+#include "pair_hertz_sjkr.h"
+
+#include "atom.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "neigh_list.h"
+
+namespace LAMMPS_NS {
+
+template <class Tally>
+void PairHertzSJKR::eval(int iifrom, int iito, double **f, double **torque, bool update_history,
+                         Tally &&tally)
+{
+  namespace gc = granlube::contact;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  const int freeze_bit = freeze_group_bit;
+  const double *mrigid = fix_rigid ? mass_rigid : nullptr;
+  const gc::PairConstants *pc = constants;
+  const int stride = atom_ntypes + 1;
+  const double dt_local = dt;
+  const bool reduce = tangential_reduce;
+  double **x = atom->x;
+  double **v = atom->v;
+  double **omega = atom->omega;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double *special_lj = force->special_lj;
+
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firsthistory = fix_history->firstvalue;
+
+  for (int ii = iifrom; ii < iito; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double radi = radius[i];
+    const int itype = type[i];
+    int *touch = firsttouch[i];
+    double *allhistory = firsthistory[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      const double factor_lj = special_lj[sbmask(j)];
+      j &= NEIGHMASK;
+      if (factor_lj == 0.0) continue;
+
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = zi - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radj = radius[j];
+      const double radsum = radi + radj;
+      double *history = &allhistory[3 * jj];
+
+      if (rsq >= radsum * radsum) {
+        touch[jj] = 0;
+        history[0] = history[1] = history[2] = 0.0;
+        continue;
+      }
+      touch[jj] = 1;
+
+      // declared per contact so that the compiler drops the outputs not used here
+      gc::ContactInput in;
+      gc::ContactOutput out;
+      in.dx[0] = delx;
+      in.dx[1] = dely;
+      in.dx[2] = delz;
+      in.rsq = rsq;
+      in.ri = radi;
+      in.rj = radj;
+      in.meff = effective_mass(i, j, rmass, mask, freeze_bit, mrigid);
+      for (int k = 0; k < 3; k++) {
+        in.vr[k] = v[i][k] - v[j][k];
+        in.wi[k] = omega[i][k];
+        in.wj[k] = omega[j][k];
+      }
+      gc::hertz_sjkr_contact(pc[itype * stride + type[j]], in, history, dt_local, update_history,
+                             reduce, out);
+
+      // special bonds between spheres are rare: scale only when they apply
+      if (factor_lj != 1.0)
+        for (int k = 0; k < 3; k++) {
+          out.f[k] *= factor_lj;
+          out.torque_i[k] *= factor_lj;
+          out.torque_j[k] *= factor_lj;
+        }
+      const double fx = out.f[0];
+      const double fy = out.f[1];
+      const double fz = out.f[2];
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+      torque[i][0] += out.torque_i[0];
+      torque[i][1] += out.torque_i[1];
+      torque[i][2] += out.torque_i[2];
+
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        torque[j][0] += out.torque_j[0];
+        torque[j][1] += out.torque_j[1];
+        torque[j][2] += out.torque_j[2];
+      }
+
+      if (evflag) tally(i, j, nlocal, newton_pair, fx, fy, fz, delx, dely, delz);
+    }
+  }
+}
+
+}    // namespace LAMMPS_NS
+
+#endif
