@@ -30,7 +30,7 @@ import aggregate  # noqa: E402
 # Values are passed to the decks as -var NAME VALUE; lists are swept.
 PRESETS = {
     # CI-sized: a few seconds, checks the whole workflow end to end
-    "test": dict(S=5, nbulk=32, Nr=[4], cohesion=[1], dt=4e-5, dt_dry=4e-5,
+    "test": dict(S=5, nbulk=32, Nr=[0, 4], cohesion=[1], dt=4e-5, dt_dry=6e-5,
                  settle_max=0.6, settle_block=0.2, settle_tol=1e-6, block=0.2,
                  min_blocks=2, max_blocks=3, window=2, travel=1.0, prod_max=1.0,
                  nsnap=5, nrestart=2, np=1),

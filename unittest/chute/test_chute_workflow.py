@@ -41,8 +41,13 @@ def main(build):
     if p.returncode != 0:
         return 1
     rows = list(csv.DictReader(open(os.path.join(out, "results.csv"))))
-    check(len(rows) == 1, "one CSV row per run")
-    r = {k: (float(v) if k not in ("run", "sigma_histo") else v) for k, v in rows[0].items()}
+    check(len(rows) == 2, "one CSV row per run (N_r = 0 and 4)")
+    rows = {float(r["Nr"]): {k: (float(v) if k not in ("run", "sigma_histo") else v)
+                             for k, v in r.items()} for r in rows}
+    dry = rows[0.0]
+    check(dry["nlube"] == 0 and dry["dt"] == 6e-5 and dry["Qflux_mix"] > 0.0,
+          "N_r = 0 runs with the paper's dt = 6e-5 and flows")
+    r = rows[4.0]
     # the counts the preparation promised: 32 bulk and N_r = 4 lubricant each
     check(r["nbulk"] == 32 and r["nlube"] == 128, "no lost atoms (32 bulk, 128 lubricant)")
     check(0.0 < r["phi_mix"] < 0.74, "0 < <phi> < 0.74 in the flowing layer ({:.3f})".format(r["phi_mix"]))
@@ -54,6 +59,7 @@ def main(build):
     for name in ("flow_rate_vs_Nr.png", "velocity_profiles.png", "mu_of_I.png"):
         check(os.path.exists(os.path.join(out, "plots", name)), "plot " + name)
     check(os.path.exists(os.path.join(out, r["run"], "snapshot.png")), "side-view snapshot image")
+    check(r["dt"] == 4e-5, "cohesive run uses its own time step")
 
     # resumable: a second call finds everything done and repeats nothing
     p2 = subprocess.run(cmd, capture_output=True, text=True)

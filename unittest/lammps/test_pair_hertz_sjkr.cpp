@@ -319,3 +319,34 @@ TEST(PairHertzSJKR, ExtractGivesTheTypePairTables)
   EXPECT_EQ(kn[1][2], kKn);
   EXPECT_EQ(pair->extract("no_such_table", dim), nullptr);
 }
+
+TEST(PairHertzSJKR, RigidBodyPartnerUsesTheBodyMass)
+{
+  if (!LAMMPS_NS::LAMMPS::is_installed_pkg("RIGID")) GTEST_SKIP() << "LAMMPS without RIGID";
+  // a two-sphere rigid body (mass 2) hit head on by a free sphere (mass 1): the
+  // restitution e = 0.7 holds only if the damping uses m* of body and sphere
+  Lammps lmp;
+  lmp.cmds(two_type_setup());
+  const double v0 = 1.0, gap = 0.01;
+  lmp.cmds(fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1.2 0 0
+create_atoms 1 single {} 0 0
+set atom * diameter 1.0 mass 1.0
+set atom 3 vx {}
+group body id 1 2
+group free id 3
+fix body body rigid single
+fix free free nve/sphere
+neigh_modify exclude group body body
+)",
+                       1.2 + 1.0 + gap, -v0));
+  const double th = gc::hertz_contact_time(gc::effective_mass(2.0, 1.0), 0.25, kKn, v0);
+  const double dt = th / 2000.0;
+  lmp.cmd(fmt::format("timestep {}", dt));
+  lmp.cmd(fmt::format("run {}", (int) ((gap / v0 + 2.0 * th) / dt) + 10));
+  const double v_body = lmp.eval("vx[1]"), v_free = lmp.eval("vx[3]");
+  EXPECT_NEAR(lmp.eval("vx[2]"), v_body, 1e-12);
+  EXPECT_NEAR(v_body * 2.0 + v_free, -v0, 1e-9);    // momentum
+  EXPECT_NEAR((v_free - v_body) / v0, 0.7, 0.007);
+}
