@@ -9,9 +9,9 @@ the study's bidisperse chute (S = 10), as ratios measured in one invocation.
    identical system.
 2. On each configuration runs, alternating and repeated, hertz/sjkr with and
    without cohesion, pair granular (hertz + coeff_restitution + mindlin) and
-   gran/hertz/history; then hertz/sjkr with neighbor bin against multi, and 1
-   against 2 MPI ranks and hertz/sjkr/omp on 1 against 2 threads on the N_r = 100
-   configuration.
+   gran/hertz/history; then hertz/sjkr with neighbor bin against multi; on the
+   N_r = 100 configuration with moving particles: neighbor skins, 1 against 2
+   MPI ranks (two layouts) and hertz/sjkr/omp on 1 against 2 threads.
 3. Reports Matom-steps/s and the Pair and Neigh times of LAMMPS' timing
    breakdown (median of the repeats) and their ratios to pair granular, as a
    Markdown table (bench/results/benchmarks.md); runs bench_kernel (Google
@@ -32,6 +32,7 @@ CHUTE = os.path.join(ROOT, "examples", "chute")
 # (4,200 atoms); the larger N_r use fewer bulk spheres to keep preparation short
 CONFIGS = {20: 200, 100: 100, 300: 50}
 STYLES = ["sjkr", "sjkr_dry", "granular", "hertz_history"]
+SKINS = [0.1, 0.05, 0.03]
 
 
 def env():
@@ -79,18 +80,21 @@ PERF = re.compile(r"Performance:.*?([0-9.]+) Matom-step/s")
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 
 
-def measure(cfg, style, lmp, plugin, steps, neigh="multi", np_=1, threads=0):
+def measure(cfg, style, lmp, plugin, steps, neigh="multi", np_=1, threads=0, **deck):
     omp = ["-sf", "omp", "-pk", "omp", str(threads)] if threads else []
+    extra = [a for k, v in deck.items() for a in ("-var", k, str(v))]
     out = lammps(omp + ["-in", "in.bench", "-var", "plugin", plugin, "-var", "deckdir", CHUTE,
                   "-var", "config", cfg, "-var", "style", style, "-var", "neigh", neigh,
-                  "-var", "steps", str(steps), "-log", "none"], lmp, np_)
+                  "-var", "steps", str(steps), "-log", "none"] + extra, lmp, np_)
     # the last run's block: the timed run after the warm-up
     block = out[out.rfind("Loop time of"):]
     loop = LOOP.search(block)
     perf = PERF.search(block)
     times = {m.group(1): float(m.group(3)) for m in map(TIMING.match, block.splitlines()) if m}
+    builds = re.search(r"Neighbor list builds = (\d+)", block)
     return dict(loop=float(loop.group(1)), atoms=int(loop.group(4)),
-                matom=float(perf.group(1)), pair=times["Pair"], neigh=times["Neigh"])
+                matom=float(perf.group(1)), pair=times["Pair"], neigh=times["Neigh"],
+                comm=times["Comm"], builds=int(builds.group(1)))
 
 
 def median_of(runs, key):
@@ -138,34 +142,45 @@ def main(argv):
             lines.append("| {} | {} | sjkr, neighbor {} | {:.3f} | {:.3f} | {:.3f} | | |".format(
                 nr, nb[n][0]["atoms"], n, median_of(nb[n], "matom"), median_of(nb[n], "pair"),
                 median_of(nb[n], "neigh")))
-    mpi_lines = []
-    if not a.no_mpi and 100 in a.configs:
+    # the rest moves the particles (dynamic mode), as production runs do
+    dyn_lines = []
+    if 100 in a.configs:
         cfg = prepare(100, a.lmp, a.plugin)
-        ranks = {1: [], 2: []}
+        skins = {sk: [] for sk in SKINS}
         for rep in range(a.repeats):
-            for np_ in ranks:
-                ranks[np_].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, np_=np_))
-        t1, t2 = median_of(ranks[1], "loop"), median_of(ranks[2], "loop")
-        threads = {1: [], 2: []}
+            for sk in skins:
+                skins[sk].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, mode="dynamic", skin=sk))
+        dyn_lines += ["", "| N_r = 100, hertz/sjkr, multi, dynamic | loop s | Pair s | Neigh s | Comm s | list builds |",
+                      "|---|---|---|---|---|---|"]
+        for sk, r in skins.items():
+            dyn_lines.append("| skin {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {} |".format(
+                sk, median_of(r, "loop"), median_of(r, "pair"), median_of(r, "neigh"),
+                median_of(r, "comm"), r[0]["builds"]))
+    if not a.no_mpi and 100 in a.configs:
+        cases = [("1 MPI rank", dict(np_=1)),
+                 ("2 MPI ranks, columns (`processors * * 1`, balance xy)", dict(np_=2, layout="xy")),
+                 ("2 MPI ranks, slabs (`processors 1 1 *`, balance z)", dict(np_=2, layout="z")),
+                 ("hertz/sjkr/omp, 1 thread", dict(threads=1)),
+                 ("hertz/sjkr/omp, 2 threads", dict(threads=2))]
+        par = {name: [] for name, _ in cases}
         for rep in range(a.repeats):
-            for nt in threads:
-                threads[nt].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, threads=nt))
-        p1, p2 = median_of(ranks[1], "pair"), median_of(ranks[2], "pair")
-        o1, o2 = median_of(threads[1], "loop"), median_of(threads[2], "loop")
-        q1, q2 = median_of(threads[1], "pair"), median_of(threads[2], "pair")
-        mpi_lines = ["", "| N_r = 100, hertz/sjkr, multi | loop s | loop speed-up | Pair s | Pair speed-up |",
-                     "|---|---|---|---|---|",
-                     "| 1 MPI rank | {:.3f} | 1.00 | {:.3f} | 1.00 |".format(t1, p1),
-                     "| 2 MPI ranks | {:.3f} | {:.2f} | {:.3f} | {:.2f} |".format(t2, t1 / t2, p2, p1 / p2),
-                     "| hertz/sjkr/omp, 1 thread | {:.3f} | 1.00 | {:.3f} | 1.00 |".format(o1, q1),
-                     "| hertz/sjkr/omp, 2 threads | {:.3f} | {:.2f} | {:.3f} | {:.2f} |".format(o2, o1 / o2, q2, q1 / q2)]
+            for name, kw in cases:
+                par[name].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, mode="dynamic", **kw))
+        dyn_lines += ["", "| N_r = 100, hertz/sjkr, multi, dynamic | loop s | loop speed-up | Pair s | Pair speed-up | Comm s |",
+                      "|---|---|---|---|---|---|"]
+        for name, _ in cases:
+            base = par["hertz/sjkr/omp, 1 thread" if "omp" in name else "1 MPI rank"]
+            t, p = median_of(par[name], "loop"), median_of(par[name], "pair")
+            dyn_lines.append("| {} | {:.3f} | {:.2f} | {:.3f} | {:.2f} | {:.3f} |".format(
+                name, t, median_of(base, "loop") / t, p, median_of(base, "pair") / p,
+                median_of(par[name], "comm")))
     kernel = []
     bench_kernel = os.path.join(ROOT, "build", "bench_kernel")
     if os.path.exists(bench_kernel):
         p = subprocess.run([bench_kernel, "--benchmark_repetitions=3",
                             "--benchmark_report_aggregates_only=true"], capture_output=True, text=True)
         kernel = ["", "```", p.stdout.strip(), "```"]
-    text = "\n".join(lines + mpi_lines + kernel) + "\n"
+    text = "\n".join(lines + dyn_lines + kernel) + "\n"
     path = os.path.join(HERE, "results", "benchmarks.md")
     open(path, "w").write(text)
     print(text)

@@ -514,8 +514,8 @@ double PairHertzSJKR::init_one(int i, int j)
 
   const auto c = gc::make_pair_constants(kn[i][j], kt[i][j], restitution[i][j], mu[i][j],
                                          cohesion[i][j]);
-  constants[i * (atom_ntypes + 1) + j] = c;
-  constants[j * (atom_ntypes + 1) + i] = c;
+  constants[pair_slot(i, j)] = c;
+  constants[pair_slot(j, i)] = c;
 
   // contact range: dynamic-dynamic and dynamic-frozen, not frozen-frozen
   double cutoff = maxrad_dynamic[i] + maxrad_dynamic[j];

@@ -90,9 +90,11 @@ class PairHertzSJKR : public Pair {
     }
     return granlube::contact::effective_mass(mi, mj);
   }
+  // constants is a flat (ntypes+1)^2 table, row itype
+  int pair_slot(int itype, int jtype) const { return itype * (atom_ntypes + 1) + jtype; }
   const granlube::contact::PairConstants &pair_constants(int itype, int jtype) const
   {
-    return constants[itype * (atom_ntypes + 1) + jtype];
+    return constants[pair_slot(itype, jtype)];
   }
   int atom_ntypes;
 };

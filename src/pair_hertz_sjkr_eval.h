@@ -26,6 +26,8 @@ void PairHertzSJKR::eval(int iifrom, int iito, double **f, double **torque, bool
   const int *mask = atom->mask;
   const int freeze_bit = freeze_group_bit;
   const double *mrigid = fix_rigid ? mass_rigid : nullptr;
+  // loop-local copies of members (the stores into f could alias them);
+  // pc[stride * itype + jtype] is pair_constants(itype, jtype)
   const gc::PairConstants *pc = constants;
   const int stride = atom_ntypes + 1;
   const double dt_local = dt;
@@ -70,8 +72,11 @@ void PairHertzSJKR::eval(int iifrom, int iito, double **f, double **torque, bool
       double *history = &allhistory[3 * jj];
 
       if (rsq >= radsum * radsum) {
-        touch[jj] = 0;
-        history[0] = history[1] = history[2] = 0.0;
+        // most candidates never touch: leave their zeroed history lines untouched
+        if (touch[jj]) {
+          touch[jj] = 0;
+          history[0] = history[1] = history[2] = 0.0;
+        }
         continue;
       }
       touch[jj] = 1;

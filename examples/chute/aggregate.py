@@ -188,21 +188,21 @@ def plot(outdir, results):
                                ("lube_phi_profiles", "phi_lube", "phi (lubricant)"),
                                ("mu_of_I", "mu", "mu = |P_xz| / P_zz")):
         fig, ax = plt.subplots(figsize=(5, 3.6))
-        for r in results:
-            rows = list(csv.DictReader(open(os.path.join(outdir, r["run"], "profiles.csv"))))
+        for run in dict.fromkeys(r["run"] for r in results):  # a run may sit in two series
+            rows = list(csv.DictReader(open(os.path.join(outdir, run, "profiles.csv"))))
             if not rows or ycol not in rows[0]:
                 continue
             if name == "mu_of_I":
                 x = [float(q["I"]) for q in rows]
                 y = [float(q["mu"]) for q in rows]
-                ax.plot(x, y, "o", ms=3, label=r["run"])
+                ax.plot(x, y, "o", ms=3, label=run)
                 ax.set_xscale("log")
                 ax.set_xlabel("I")
                 ax.set_ylabel(xlabel)
             else:
                 zz = [float(q["z"]) - 1.0 for q in rows]
                 vals = [float(q[ycol]) for q in rows]
-                ax.plot(vals, zz, "-o", ms=3, label=r["run"])
+                ax.plot(vals, zz, "-o", ms=3, label=run)
                 ax.set_xlabel(xlabel)
                 ax.set_ylabel("z above base / d_p")
         ax.legend(fontsize=7)

@@ -14,10 +14,12 @@ python3-matplotlib). See doc/chute.md for every quantity.
 """
 
 import argparse
+import concurrent.futures as cf
 import csv
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -63,13 +65,19 @@ def parse_args(argv):
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--preset", default="demo", help="test, demo or paper (default demo)")
     p.add_argument("--Nr", type=float, nargs="+", help="lubricant spheres per bulk sphere")
+    p.add_argument("--Nr-dry", type=float, nargs="+", dest="Nr_dry",
+                   help="N_r values of the runs without cohesion (default: those of --Nr)")
     p.add_argument("--cohesion", type=int, nargs="+", choices=[0, 1],
-                   help="1: bulk-lubricant cohesion C = 8e4, 0: none")
+                   help="1: bulk-lubricant cohesion (C from the preset or --set C=...), 0: none")
     p.add_argument("--S", type=float, help="size ratio d_p/d_l")
     p.add_argument("--np", type=int, help="MPI ranks per run")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                    help="override a preset value or pass any deck variable")
+    p.add_argument("--parallel", type=int, default=1,
+                   help="independent runs side by side (each with --np ranks)")
     p.add_argument("--out", help="results directory (default results/<preset>)")
+    p.add_argument("--publish", metavar="DIR",
+                   help="also copy results.csv (as DIR.csv) and the plots (into DIR/)")
     p.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
     p.add_argument("--plugin", default=os.path.join(ROOT, "build", "granlubeplugin.so"))
     p.add_argument("--table", default=os.path.join(ROOT, "potentials", "paper_table2.sjkr"))
@@ -87,6 +95,7 @@ def build_config(args):
     cfg = dict(PRESETS[args.preset])
     if args.Nr is not None:
         cfg["Nr"] = args.Nr
+    cfg["Nr_dry"] = args.Nr_dry if args.Nr_dry is not None else cfg["Nr"]
     if args.cohesion is not None:
         cfg["cohesion"] = args.cohesion
     if args.S is not None:
@@ -103,13 +112,15 @@ def build_config(args):
         else:
             extra[k] = v
     cfg["extra"] = extra
-    for nr in cfg["Nr"]:
+    for nr in cfg["Nr"] + cfg["Nr_dry"]:
         if nr < 0 or not math.isfinite(nr):
             fail("N_r must be >= 0, got {}".format(nr))
     if cfg["S"] < 1:
         fail("size ratio S must be >= 1, got {}".format(cfg["S"]))
     if cfg["np"] < 1:
         fail("--np must be >= 1, got {}".format(cfg["np"]))
+    if args.parallel < 1:
+        fail("--parallel must be >= 1, got {}".format(args.parallel))
     if cfg["nbulk"] < 1:
         fail("nbulk must be >= 1, got {}".format(cfg["nbulk"]))
     return cfg
@@ -229,9 +240,13 @@ def run_one(cfg, args, outdir, nr, coh, index, total):
         t = run_lammps(name + " analysis", base + deck + common, log)
         print("  analysis in {:.0f} s".format(t), flush=True)
 
-    result = aggregate.analyze(rundir)
-    result.update(dict(run=name, S=cfg["S"], Nr=nr, Nr_per_saturation=nr / (4 * cfg["S"] ** 2),
-                       cohesion=coh, dt=dt, nbulk_target=cfg["nbulk"]))
+    # identification first, then the deck variables given with --set, then the measurements
+    result = dict(run=name, S=cfg["S"], Nr=nr, Nr_per_saturation=nr / (4 * cfg["S"] ** 2),
+                  cohesion=coh, dt=dt, nbulk_target=cfg["nbulk"])
+    result.update(cfg["extra"])
+    if not coh and "C" in result:
+        result["C"] = 0
+    result.update(aggregate.analyze(rundir))
     return result
 
 
@@ -263,10 +278,15 @@ def main(argv):
             fail("{} not found at {} (build with tools/demo or cmake --build build)".format(what, path))
     outdir = os.path.abspath(args.out or os.path.join(ROOT, "results", args.preset))
     os.makedirs(outdir, exist_ok=True)
-    runs = [(nr, coh) for coh in cfg["cohesion"] for nr in cfg["Nr"]]
-    results = []
-    for k, (nr, coh) in enumerate(runs, 1):
-        results.append(run_one(cfg, args, outdir, nr, coh, k, len(runs)))
+    runs = [(nr, coh) for coh in cfg["cohesion"] for nr in (cfg["Nr"] if coh else cfg["Nr_dry"])]
+    # without lubricant cohesion changes nothing: run N_r = 0 once, plot it in both series
+    shared_zero = (0, 1) in runs and (0, 0) in runs
+    if shared_zero:
+        runs.remove((0, 0))
+    with cf.ThreadPoolExecutor(max_workers=args.parallel) as pool:
+        futures = [pool.submit(run_one, cfg, args, outdir, nr, coh, k, len(runs))
+                   for k, (nr, coh) in enumerate(runs, 1)]
+        results = [f.result() for f in futures]
     csv_path = os.path.join(outdir, "results.csv")
     keys = list(results[0].keys())
     with open(csv_path, "w", newline="") as f:
@@ -275,8 +295,18 @@ def main(argv):
         for r in results:
             w.writerow(r)
     print("results: " + csv_path, flush=True)
-    plots = aggregate.plot(outdir, results)
+    series = list(results)
+    if shared_zero:
+        series += [dict(r, cohesion=0) for r in results if r["Nr"] == 0 and r["cohesion"] == 1]
+    plots = aggregate.plot(outdir, series)
     print("plots: " + ", ".join(os.path.relpath(p, outdir) for p in plots), flush=True)
+    if args.publish:
+        dest = os.path.abspath(args.publish)
+        os.makedirs(dest, exist_ok=True)
+        shutil.copy(csv_path, dest.rstrip(os.sep) + ".csv")
+        for p in plots:
+            shutil.copy(p, dest)
+        print("published: " + dest, flush=True)
     return 0
 
 

@@ -75,6 +75,15 @@ fix 1 all nve/sphere
   return (lmp.eval("vx[2]") - lmp.eval("vx[1]")) / v0;
 }
 
+// two bulk spheres: the first spins fast and strikes the second off-centre
+const char *const kGrazingSpinningImpact = R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1.0 0.1 0
+set atom * diameter 1.0 mass 1.0
+set atom 1 vx 0.5 vy 0.4 omega 0 0 20
+set atom 2 vx -0.5
+)";
+
 }    // namespace
 
 TEST(PairHertzSJKR, RestitutionOfTable2Pairs)
@@ -242,12 +251,8 @@ TEST(PairHertzSJKR, FrictionNeverExceedsCoulombInObliqueImpact)
   // (compute pair/local p4 = |F_t|) stays within mu |F_n| at every step
   Lammps lmp;
   lmp.cmds(two_type_setup());
+  lmp.cmds(kGrazingSpinningImpact);
   lmp.cmds(R"(
-create_atoms 1 single 0 0 0
-create_atoms 1 single 1.0 0.1 0
-set atom * diameter 1.0 mass 1.0
-set atom 1 vx 0.5 vy 0.4 omega 0 0 20
-set atom 2 vx -0.5
 compute pl all pair/local force p4
 compute fn all reduce max c_pl[1] inputs local
 compute ft all reduce max c_pl[2] inputs local
@@ -260,6 +265,51 @@ run 10000
   // the contact happened and friction slowed the spin
   EXPECT_LT(lmp.gather("omega")[1][2], 19.0);
   EXPECT_GT(lmp.eval("x[2]-x[1]"), 1.0);
+}
+
+TEST(PairHertzSJKR, NewContactStartsWithoutTangentialHistory)
+{
+  // A grazing, spinning impact leaves tangential displacement in the history.
+  // After the spheres separate, they meet again head-on and without spin, on
+  // the same neighbor list (no rebuild in between). A fresh contact starts at
+  // zero displacement, so its force stays along the line of centres and no
+  // spin appears; a stale displacement would give F_t ~ kt a xi and spin.
+  Lammps lmp;
+  lmp.cmds(two_type_setup());
+  lmp.cmds(kGrazingSpinningImpact);
+  lmp.cmds(R"(
+neigh_modify every 1000000 delay 0 check no
+fix 1 all nve/sphere
+timestep 2e-6
+run 10000
+)");
+  ASSERT_GT(lmp.eval("x[2]-x[1]"), 1.0) << "the first contact has not ended";
+  ASSERT_GT(std::fabs(lmp.gather("omega")[2][2]), 1.0) << "the first contact transferred no spin";
+
+  auto x = lmp.gather("x");
+  double n[3], r = 0.0;
+  for (int k = 0; k < 3; k++) {
+    n[k] = x[2][k] - x[1][k];
+    r += n[k] * n[k];
+  }
+  r = std::sqrt(r);
+  const double u = 0.25;    // each sphere towards the other
+  lmp.cmd(fmt::format("set atom 1 vx {} vy {} vz {} omega 0 0 0", u * n[0] / r, u * n[1] / r,
+                      u * n[2] / r));
+  lmp.cmd(fmt::format("set atom 2 vx {} vy {} vz {} omega 0 0 0", -u * n[0] / r, -u * n[1] / r,
+                      -u * n[2] / r));
+  const double gap = r - 1.0;
+  const int steps = (int) ((gap / (2.0 * u) + 0.05) / 2e-6);
+  lmp.cmd(fmt::format("run {} pre no", steps));
+
+  // the second contact happened: the approach velocity reversed
+  const double vrel_n = (lmp.eval("vx[2]-vx[1]") * n[0] + lmp.eval("vy[2]-vy[1]") * n[1] +
+                         lmp.eval("vz[2]-vz[1]") * n[2]) / r;
+  EXPECT_GT(vrel_n, 0.5 * 0.7 * 2.0 * u) << "no rebound: the spheres did not meet again";
+  // round-off in the tangential projection gives ~1e-13; stale history gives O(1)
+  auto omega = lmp.gather("omega");
+  for (long id : {1L, 2L})
+    for (int k = 0; k < 3; k++) EXPECT_LT(std::fabs(omega[id][k]), 1e-9) << "atom " << id;
 }
 
 TEST(PairHertzSJKR, TimestepCheckWarnsNamingThePair)
