@@ -26,7 +26,9 @@ def main(build):
 
     # bad parameters stop before any LAMMPS run, with a message
     for args, text in ((["--Nr", "-1"], "N_r must be >= 0"), (["--S", "0.5"], "S must be >= 1"),
-                       (["--preset", "huge"], "unknown preset 'huge'")):
+                       (["--preset", "huge"], "unknown preset 'huge'"),
+                       (["--Nr-dry", "-2"], "N_r must be >= 0"),
+                       (["--parallel", "0"], "--parallel must be >= 1")):
         p = subprocess.run([sys.executable, SWEEP, "--preset", "test", "--cost"] + args,
                            capture_output=True, text=True)
         check(p.returncode == 2 and text in p.stderr, "sweep.py {} -> '{}'".format(" ".join(args), text))
@@ -61,10 +63,17 @@ def main(build):
     check(os.path.exists(os.path.join(out, r["run"], "snapshot.png")), "side-view snapshot image")
     check(r["dt"] == 4e-5, "cohesive run uses its own time step")
 
-    # resumable: a second call finds everything done and repeats nothing
-    p2 = subprocess.run(cmd, capture_output=True, text=True)
+    # resumable: a second call finds everything done and repeats nothing; the
+    # run without lubricant serves the no-cohesion series too (cohesion acts
+    # only between bulk and lubricant)
+    pub = os.path.join(out, "published")
+    p2 = subprocess.run(cmd + ["--cohesion", "1", "0", "--Nr-dry", "0", "--parallel", "2",
+                               "--publish", pub], capture_output=True, text=True)
     check(p2.returncode == 0 and "prepare" not in p2.stdout and "flow" not in p2.stdout.replace("flow_rate", ""),
-          "a finished run is not repeated")
+          "a finished run is not repeated, N_r = 0 is not run again without cohesion")
+    published = list(csv.DictReader(open(pub + ".csv"))) if os.path.exists(pub + ".csv") else []
+    check(len(published) == 2 and os.path.exists(os.path.join(pub, "flow_rate_vs_Nr.png")),
+          "--publish copies the CSV ({} rows) and the plots".format(len(published)))
     return 1 if failures else 0
 
 
