@@ -237,6 +237,8 @@ def run_one(cfg, args, outdir, nr, coh, index, total):
             os.path.getmtime(os.path.join(rundir, "global.txt")) < \
             os.path.getmtime(os.path.join(rundir, "final.restart")):
         deck = ["-in", os.path.join(HERE, "in.analysis")]
+        for k, v in cfg["extra"].items():
+            deck += ["-var", k, v]
         t = run_lammps(name + " analysis", base + deck + common, log)
         print("  analysis in {:.0f} s".format(t), flush=True)
 
