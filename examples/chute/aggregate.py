@@ -144,6 +144,21 @@ def analyze(rundir):
     return out
 
 
+TABLE_COLUMNS = ["Nr", "Nr_per_saturation", "Q_mix", "Q_bulk", "Q_lube", "Qflux_mix", "h", "v_slip",
+                 "phi_mix", "phi_bulk", "phi_lube", "u_mix", "u_bulk", "sigma", "n_pp", "n_pl", "n_ll",
+                 "Z_p"]
+
+
+def table(results):
+    """The main columns of results.csv as a Markdown table, cohesive runs first."""
+    lines = ["| cohesion | " + " | ".join(TABLE_COLUMNS) + " |",
+             "|---" * (len(TABLE_COLUMNS) + 1) + "|"]
+    for r in sorted(results, key=lambda r: (-r["cohesion"], r["Nr"])):
+        cells = ["yes" if r["cohesion"] else "no"] + ["{:.3g}".format(r[k]) for k in TABLE_COLUMNS]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def plot(outdir, results):
     """The paper's figures against N_r and N_r/(4 S^2); returns the PNG paths."""
     import matplotlib

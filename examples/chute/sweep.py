@@ -77,7 +77,7 @@ def parse_args(argv):
                    help="independent runs side by side (each with --np ranks)")
     p.add_argument("--out", help="results directory (default results/<preset>)")
     p.add_argument("--publish", metavar="DIR",
-                   help="also copy results.csv (as DIR.csv) and the plots (into DIR/)")
+                   help="also copy results.csv and results.md (as DIR.csv, DIR.md) and the plots (into DIR/)")
     p.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
     p.add_argument("--plugin", default=os.path.join(ROOT, "build", "granlubeplugin.so"))
     p.add_argument("--table", default=os.path.join(ROOT, "potentials", "paper_table2.sjkr"))
@@ -296,7 +296,10 @@ def main(argv):
         w.writeheader()
         for r in results:
             w.writerow(r)
-    print("results: " + csv_path, flush=True)
+    md_path = os.path.join(outdir, "results.md")
+    with open(md_path, "w") as f:
+        f.write(aggregate.table(results))
+    print("results: " + csv_path + ", " + md_path, flush=True)
     series = list(results)
     if shared_zero:
         series += [dict(r, cohesion=0) for r in results if r["Nr"] == 0 and r["cohesion"] == 1]
@@ -306,6 +309,7 @@ def main(argv):
         dest = os.path.abspath(args.publish)
         os.makedirs(dest, exist_ok=True)
         shutil.copy(csv_path, dest.rstrip(os.sep) + ".csv")
+        shutil.copy(md_path, dest.rstrip(os.sep) + ".md")
         for p in plots:
             shutil.copy(p, dest)
         print("published: " + dest, flush=True)
