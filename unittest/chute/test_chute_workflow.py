@@ -33,6 +33,14 @@ def main(build):
                            capture_output=True, text=True)
         check(p.returncode == 2 and text in p.stderr, "sweep.py {} -> '{}'".format(" ".join(args), text))
 
+    # the decks stop on an unknown MPI layout instead of guessing one
+    chute = os.path.join(ROOT, "examples", "chute")
+    p = subprocess.run([os.path.join(build, "lmp"), "-in", "in.prepare", "-var", "layout", "diagonal",
+                        "-var", "plugin", os.path.join(build, "granlubeplugin.so"), "-log", "none"],
+                       cwd=chute, capture_output=True, text=True)
+    check("ERROR: layout must be xy or z, got diagonal" in p.stdout and p.returncode != 0,
+          "in.prepare -var layout diagonal -> error naming the value (exit {})".format(p.returncode))
+
     out = os.path.join(build, "chute-test")
     shutil.rmtree(out, ignore_errors=True)
     cmd = [sys.executable, SWEEP, "--preset", "test", "--out", out,
