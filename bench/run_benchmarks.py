@@ -33,6 +33,7 @@ CHUTE = os.path.join(ROOT, "examples", "chute")
 CONFIGS = {20: 200, 100: 100, 300: 50}
 STYLES = ["sjkr", "sjkr_dry", "granular", "hertz_history"]
 SKINS = [0.1, 0.05, 0.03]
+SECTIONS = ["styles", "skin", "parallel", "kernel"]
 
 
 def env():
@@ -108,7 +109,11 @@ def main(argv):
     ap.add_argument("--configs", type=int, nargs="+", default=sorted(CONFIGS))
     ap.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
     ap.add_argument("--plugin", default=os.path.join(ROOT, "build", "granlubeplugin.so"))
-    ap.add_argument("--no-mpi", action="store_true", help="skip the 1 vs 2 ranks comparison")
+    ap.add_argument("--no-mpi", action="store_true", help="skip the parallel section (same as leaving it out of --sections)")
+    ap.add_argument("--out", help="the Markdown table (default bench/results/benchmarks.md)")
+    ap.add_argument("--sections", nargs="+", choices=SECTIONS, default=SECTIONS,
+                    help="what to run: the contenders and neighbor bin/multi per configuration, "
+                         "the skin scan, 1 against 2 ranks and threads, the kernel micro-benchmark")
     a = ap.parse_args(argv)
     for nr in a.configs:
         if nr not in CONFIGS:
@@ -117,8 +122,8 @@ def main(argv):
     os.makedirs(os.path.join(HERE, "configs"), exist_ok=True)
     os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
     lines = ["| N_r | atoms | contender | Matom-steps/s | Pair s | Neigh s | Pair / granular | Pair / gran/hertz/history |",
-             "|---|---|---|---|---|---|---|---|"]
-    for nr in a.configs:
+             "|---|---|---|---|---|---|---|---|"] if "styles" in a.sections else []
+    for nr in (a.configs if "styles" in a.sections else []):
         cfg = prepare(nr, a.lmp, a.plugin)
         runs = {s: [] for s in STYLES}
         for rep in range(a.repeats):
@@ -133,19 +138,19 @@ def main(argv):
             lines.append("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.2f} |".format(
                 nr, runs[s][0]["atoms"], s, median_of(runs[s], "matom"), pair,
                 median_of(runs[s], "neigh"), pair / ref, pair / ref_hh))
-        # neighbor bin against multi for hertz/sjkr
+        # neighbor bin against multi for hertz/sjkr, particles moving as in production
         nb = {"multi": [], "bin": []}
         for rep in range(a.repeats):
             for n in nb:
-                nb[n].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, neigh=n))
+                nb[n].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, neigh=n, mode="dynamic"))
         for n in nb:
-            lines.append("| {} | {} | sjkr, neighbor {} | {:.3f} | {:.3f} | {:.3f} | | |".format(
+            lines.append("| {} | {} | sjkr, neighbor {}, dynamic | {:.3f} | {:.3f} | {:.3f} | | |".format(
                 nr, nb[n][0]["atoms"], n, median_of(nb[n], "matom"), median_of(nb[n], "pair"),
                 median_of(nb[n], "neigh")))
     # the rest moves the particles (dynamic mode), as production runs do
     dyn_lines = []
-    if 100 in a.configs:
-        cfg = prepare(100, a.lmp, a.plugin)
+    cfg = prepare(100, a.lmp, a.plugin) if 100 in a.configs else None
+    if cfg and "skin" in a.sections:
         skins = {sk: [] for sk in SKINS}
         for rep in range(a.repeats):
             for sk in skins:
@@ -156,7 +161,7 @@ def main(argv):
             dyn_lines.append("| skin {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {} |".format(
                 sk, median_of(r, "loop"), median_of(r, "pair"), median_of(r, "neigh"),
                 median_of(r, "comm"), r[0]["builds"]))
-    if not a.no_mpi and 100 in a.configs:
+    if cfg and "parallel" in a.sections and not a.no_mpi:
         cases = [("1 MPI rank", dict(np_=1)),
                  ("2 MPI ranks, columns (`processors * * 1`, balance xy)", dict(np_=2, layout="xy")),
                  ("2 MPI ranks, slabs (`processors 1 1 *`, balance z)", dict(np_=2, layout="z")),
@@ -176,12 +181,12 @@ def main(argv):
                 median_of(par[name], "comm")))
     kernel = []
     bench_kernel = os.path.join(ROOT, "build", "bench_kernel")
-    if os.path.exists(bench_kernel):
+    if "kernel" in a.sections and os.path.exists(bench_kernel):
         p = subprocess.run([bench_kernel, "--benchmark_repetitions=3",
                             "--benchmark_report_aggregates_only=true"], capture_output=True, text=True)
         kernel = ["", "```", p.stdout.strip(), "```"]
     text = "\n".join(lines + dyn_lines + kernel) + "\n"
-    path = os.path.join(HERE, "results", "benchmarks.md")
+    path = a.out or os.path.join(HERE, "results", "benchmarks.md")
     open(path, "w").write(text)
     print(text)
     print("written: " + path)

@@ -198,14 +198,15 @@ GRANLUBE_HOT_INLINE void hertz_sjkr_contact(const PairConstants &c, const Contac
 
   const double kta = c.kt * a;
   double ft[3] = {-kta * history[0], -kta * history[1], -kta * history[2]};
-  const double ft_el = std::sqrt(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]);
+  const double ft_el_sq = ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2];
   const double ft_max = c.mu * std::fabs(tangential_reduce ? fn_total : fn_ref);
 
+  // squared magnitudes compared: most contacts stick and need no square root
   bool sliding = false;
-  if (ft_el > ft_max) {
+  if (ft_el_sq > ft_max * ft_max) {
     // slip: Coulomb force along the elastic force, no damping, history follows
     sliding = true;
-    const double ratio = ft_max / ft_el;
+    const double ratio = ft_max / std::sqrt(ft_el_sq);
     ft[0] *= ratio;
     ft[1] *= ratio;
     ft[2] *= ratio;

@@ -198,29 +198,34 @@ def plot(outdir, results):
             fig.savefig(path, dpi=110)
             plt.close(fig)
             made.append(path)
-    # profiles of (v_x - v_s) and lubricant phi, and mu(I), per run
-    for name, ycol, xlabel in (("velocity_profiles", "dvx_mix", "(v_x - v_s) / sqrt(g d_p)"),
-                               ("lube_phi_profiles", "phi_lube", "phi (lubricant)"),
-                               ("mu_of_I", "mu", "mu = |P_xz| / P_zz")):
-        fig, ax = plt.subplots(figsize=(5, 3.6))
-        for run in dict.fromkeys(r["run"] for r in results):  # a run may sit in two series
-            rows = list(csv.DictReader(open(os.path.join(outdir, run, "profiles.csv"))))
-            if not rows or ycol not in rows[0]:
-                continue
-            if name == "mu_of_I":
-                x = [float(q["I"]) for q in rows]
-                y = [float(q["mu"]) for q in rows]
-                ax.plot(x, y, "o", ms=3, label=run)
-                ax.set_xscale("log")
-                ax.set_xlabel("I")
-                ax.set_ylabel(xlabel)
-            else:
-                zz = [float(q["z"]) - 1.0 for q in rows]
-                vals = [float(q[ycol]) for q in rows]
-                ax.plot(vals, zz, "-o", ms=3, label=run)
-                ax.set_xlabel(xlabel)
-                ax.set_ylabel("z above base / d_p")
-        ax.legend(fontsize=7)
+    # per-run profiles, one panel per series (cohesion, no cohesion), cut at the
+    # top of the thickest flowing layer (the cell above holds only falling lubricant)
+    ztop = max(r["h"] for r in results) + 2.0
+    profiles = [("velocity_profiles", "(v_x - v_s) / sqrt(g d_p)", lambda q: q["dvx_mix"]),
+                ("lube_phi_profiles", "phi (lubricant)", lambda q: q["phi_lube"]),
+                ("lube_fraction_profiles", "lubricant share of the sphere volume",
+                 lambda q: q["phi_lube"] / q["phi_mix"] if q["phi_mix"] > 0 else float("nan")),
+                ("mu_of_I", "mu = |P_xz| / P_zz", None)]
+    for name, label, value in profiles:
+        panels = sorted(series.items(), reverse=True)
+        fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.8), squeeze=False)
+        for ax, (coh, rows) in zip(axes[0], panels):
+            for r in sorted(rows, key=lambda r: r["Nr"]):
+                prof = [{k: float(v) for k, v in q.items()}
+                        for q in csv.DictReader(open(os.path.join(outdir, r["run"], "profiles.csv")))]
+                tag = "N_r = {:g}".format(r["Nr"])
+                if value is None:
+                    ax.plot([q["I"] for q in prof], [q["mu"] for q in prof], "o", ms=3, label=tag)
+                    ax.set_xscale("log")
+                    ax.set_xlabel("I")
+                    ax.set_ylabel(label)
+                else:
+                    prof = [q for q in prof if q["z"] - 1.0 <= ztop]
+                    ax.plot([value(q) for q in prof], [q["z"] - 1.0 for q in prof], "-o", ms=3, label=tag)
+                    ax.set_xlabel(label)
+                    ax.set_ylabel("z above base / d_p")
+            ax.set_title("cohesion" if coh else "no cohesion", fontsize=9)
+            ax.legend(fontsize=7)
         fig.tight_layout()
         path = os.path.join(pdir, name + ".png")
         fig.savefig(path, dpi=110)

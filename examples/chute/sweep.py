@@ -85,7 +85,7 @@ def parse_args(argv):
     p.add_argument("--cost", action="store_true",
                    help="print the estimated cost from a measured throughput and stop")
     p.add_argument("--throughput", type=float, default=None,
-                   help="atom-steps per core-second for --cost (default 8.6e6, measured in doc/chute.md)")
+                   help="atom-steps per core-second for --cost (default 6.5e6: the full-size N_r = 300 cell, doc/chute.md)")
     return p.parse_args(argv)
 
 
@@ -269,7 +269,7 @@ def main(argv):
     args = parse_args(argv)
     cfg = build_config(args)
     if args.cost:
-        thr = args.throughput or 8.6e6
+        thr = args.throughput or 6.5e6
         print("# preset {}: N_r, atoms, steps, core-hours at {:.3g} atom-steps/core-s".format(
             args.preset, thr))
         for nr, atoms, steps, ch in estimate_cost(cfg, thr):
