@@ -109,7 +109,6 @@ def main(argv):
     ap.add_argument("--configs", type=int, nargs="+", default=sorted(CONFIGS))
     ap.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
     ap.add_argument("--plugin", default=os.path.join(ROOT, "build", "granlubeplugin.so"))
-    ap.add_argument("--no-mpi", action="store_true", help="skip the parallel section (same as leaving it out of --sections)")
     ap.add_argument("--out", help="the Markdown table (default bench/results/benchmarks.md)")
     ap.add_argument("--sections", nargs="+", choices=SECTIONS, default=SECTIONS,
                     help="what to run: the contenders and neighbor bin/multi per configuration, "
@@ -149,7 +148,8 @@ def main(argv):
                 median_of(nb[n], "neigh")))
     # the rest moves the particles (dynamic mode), as production runs do
     dyn_lines = []
-    cfg = prepare(100, a.lmp, a.plugin) if 100 in a.configs else None
+    wants_dynamic = {"skin", "parallel"} & set(a.sections)
+    cfg = prepare(100, a.lmp, a.plugin) if 100 in a.configs and wants_dynamic else None
     if cfg and "skin" in a.sections:
         skins = {sk: [] for sk in SKINS}
         for rep in range(a.repeats):
@@ -161,7 +161,7 @@ def main(argv):
             dyn_lines.append("| skin {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {} |".format(
                 sk, median_of(r, "loop"), median_of(r, "pair"), median_of(r, "neigh"),
                 median_of(r, "comm"), r[0]["builds"]))
-    if cfg and "parallel" in a.sections and not a.no_mpi:
+    if cfg and "parallel" in a.sections:
         cases = [("1 MPI rank", dict(np_=1)),
                  ("2 MPI ranks, columns (`processors * * 1`, balance xy)", dict(np_=2, layout="xy")),
                  ("2 MPI ranks, slabs (`processors 1 1 *`, balance z)", dict(np_=2, layout="z")),

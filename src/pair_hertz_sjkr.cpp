@@ -113,8 +113,6 @@ PairHertzSJKR::~PairHertzSJKR()
 
 /* ---------------------------------------------------------------------- */
 
-/* ---------------------------------------------------------------------- */
-
 void PairHertzSJKR::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);

@@ -308,8 +308,8 @@ def main(argv):
     if args.publish:
         dest = os.path.abspath(args.publish)
         os.makedirs(dest, exist_ok=True)
-        shutil.copy(csv_path, dest.rstrip(os.sep) + ".csv")
-        shutil.copy(md_path, dest.rstrip(os.sep) + ".md")
+        shutil.copy(csv_path, dest + ".csv")
+        shutil.copy(md_path, dest + ".md")
         for p in plots:
             shutil.copy(p, dest)
         print("published: " + dest, flush=True)
