@@ -64,6 +64,19 @@ target_include_directories(granlubeplugin PRIVATE src ${LAMMPS_SOURCE_DIR})
 target_link_libraries(granlubeplugin PRIVATE MPI::MPI_C)
 target_compile_options(granlubeplugin PRIVATE -Wall -Wextra)
 
+# Code generation for the contact loop, measured with callgrind in
+# doc/benchmarks.md: nothing reads errno, so a square root needs no domain
+# check and branch (-2% of the pair instructions); GCC's SLP vectorizer packs
+# the neighbor distance test into vectors and pays with shuffles and stack
+# spills on every candidate pair (-5% without it).
+include(CheckCXXCompilerFlag)
+set(GRANLUBE_KERNEL_OPTIONS -fno-math-errno)
+check_cxx_compiler_flag(-fno-tree-slp-vectorize GRANLUBE_HAVE_NO_SLP)
+if(GRANLUBE_HAVE_NO_SLP)
+  list(APPEND GRANLUBE_KERNEL_OPTIONS -fno-tree-slp-vectorize)
+endif()
+target_compile_options(granlubeplugin PRIVATE ${GRANLUBE_KERNEL_OPTIONS})
+
 # hertz/sjkr/omp needs the OPENMP package in the LAMMPS it is loaded into (its
 # ThrOMP symbols); the pinned build has it. Off for a LAMMPS without it.
 set(_omp_default OFF)
@@ -92,6 +105,7 @@ if(GRANLUBE_BENCHMARKS)
     add_executable(bench_kernel bench/kernel_bench.cpp)
     target_include_directories(bench_kernel PRIVATE src)
     target_link_libraries(bench_kernel PRIVATE benchmark::benchmark)
+    target_compile_options(bench_kernel PRIVATE ${GRANLUBE_KERNEL_OPTIONS})
   else()
     message(STATUS "granlube: Google Benchmark not found, bench_kernel not built")
   endif()

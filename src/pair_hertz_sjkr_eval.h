@@ -17,9 +17,27 @@
 
 namespace LAMMPS_NS {
 
+// the two switches are template arguments so that each of the four loops is
+// compiled without their branches in the contact kernel
 template <class Tally>
 void PairHertzSJKR::eval(int iifrom, int iito, double **f, double **torque, bool update_history,
                          Tally &&tally)
+{
+  if (update_history) {
+    if (tangential_reduce)
+      eval_loop<true, true>(iifrom, iito, f, torque, tally);
+    else
+      eval_loop<true, false>(iifrom, iito, f, torque, tally);
+  } else {
+    if (tangential_reduce)
+      eval_loop<false, true>(iifrom, iito, f, torque, tally);
+    else
+      eval_loop<false, false>(iifrom, iito, f, torque, tally);
+  }
+}
+
+template <bool UPDATE_HISTORY, bool TANGENTIAL_REDUCE, class Tally>
+void PairHertzSJKR::eval_loop(int iifrom, int iito, double **f, double **torque, Tally &tally)
 {
   namespace gc = granlube::contact;
   const double *rmass = atom->rmass;
@@ -31,7 +49,6 @@ void PairHertzSJKR::eval(int iifrom, int iito, double **f, double **torque, bool
   const gc::PairConstants *pc = constants;
   const int stride = atom_ntypes + 1;
   const double dt_local = dt;
-  const bool reduce = tangential_reduce;
   double **x = atom->x;
   double **v = atom->v;
   double **omega = atom->omega;
@@ -96,8 +113,8 @@ void PairHertzSJKR::eval(int iifrom, int iito, double **f, double **torque, bool
         in.wi[k] = omega[i][k];
         in.wj[k] = omega[j][k];
       }
-      gc::hertz_sjkr_contact(pc[itype * stride + type[j]], in, history, dt_local, update_history,
-                             reduce, out);
+      gc::hertz_sjkr_contact(pc[itype * stride + type[j]], in, history, dt_local, UPDATE_HISTORY,
+                             TANGENTIAL_REDUCE, out);
 
       // special bonds between spheres are rare: scale only when they apply
       if (factor_lj != 1.0)

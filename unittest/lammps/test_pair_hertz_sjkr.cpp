@@ -312,6 +312,44 @@ run 10000
     for (int k = 0; k < 3; k++) EXPECT_LT(std::fabs(omega[id][k]), 1e-9) << "atom " << id;
 }
 
+TEST(PairHertzSJKR, TangentialReduceTakesTheCoulombLimitFromTheNetNormalForce)
+{
+  // A lubricant sphere pressed into a bulk sphere and dragged sideways fast
+  // enough to slide. The force on it splits into F.n (Hertz - cohesion) and
+  // F_t; sliding puts |F_t| at mu |F_n,limit|. With tangential_reduce yes the
+  // limit is the net normal force; without, the cohesion-free one, F.n plus
+  // the SJKR force C pi a^2 (a: radius of the circle where the spheres meet).
+  // Checked in setup (history not advanced: damping alone reaches the cap)
+  // and in a step (history advanced: the elastic force slides).
+  const double ri = 0.5, rj = 0.05, delta = 0.002, c = 1e5, mu = 0.1;
+  const double r = ri + rj - delta;
+  const double xm = (r * r + ri * ri - rj * rj) / (2.0 * r);    // bulk centre to meeting plane
+  const double f_coh = c * gc::pi * (ri * ri - xm * xm);
+  for (const char *reduce : {"yes", "no"})
+    for (const char *run : {"run 0", "run 1"}) {
+      Lammps lmp;
+      lmp.cmds(two_type_setup(fmt::format("{}", c)));
+      lmp.cmd(fmt::format("pair_style hertz/sjkr dt_check no tangential_reduce {}", reduce));
+      lmp.cmds(fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 2 single {} 0 0
+set atom 1 diameter 1.0 mass 1.0
+set atom 2 diameter 0.1 mass {}
+set atom 2 vy 50
+timestep 1e-5
+)",
+                           r, kLubeMass));
+      lmp.cmd(run);
+      const auto f = lmp.gather("f")[2];
+      const double fn = f[0];    // n = x_lube - x_bulk along +x: F.n on the lubricant sphere
+      const double ft = std::hypot(f[1], f[2]);
+      ASSERT_GT(fn, 0.0) << "cohesion outweighs Hertz: the test needs a repulsive contact";
+      const double limit = mu * (std::string(reduce) == "yes" ? fn : fn + f_coh);
+      EXPECT_NEAR(ft, limit, 1e-9 * limit) << "tangential_reduce " << reduce << ", " << run;
+      EXPECT_LT(f[1], 0.0) << "friction must oppose the sliding";
+    }
+}
+
 TEST(PairHertzSJKR, TimestepCheckWarnsNamingThePair)
 {
   const std::string dir = granlube_test::shared_tempdir();
