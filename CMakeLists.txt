@@ -23,7 +23,10 @@ set(LAMMPS_BINARY_DIR "" CACHE PATH
     "LAMMPS build directory with liblammps.so and lmp (integration tests, build/lmp)")
 set(LAMMPS_EXECUTABLE "" CACHE FILEPATH "LAMMPS executable the plugin is loaded into")
 
-if(NOT LAMMPS_SOURCE_DIR)
+# the pinned LAMMPS is looked up on every configure, so that a build tree
+# follows changes of tools/get-lammps (its build options name its cache folder)
+if(NOT LAMMPS_SOURCE_DIR OR GRANLUBE_PINNED_LAMMPS)
+  set(GRANLUBE_PINNED_LAMMPS ON CACHE INTERNAL "LAMMPS paths come from tools/get-lammps")
   set(_paths ${CMAKE_BINARY_DIR}/lammps-paths.cmake)
   execute_process(COMMAND ${CMAKE_SOURCE_DIR}/tools/get-lammps --paths ${_paths}
                   RESULT_VARIABLE _rc)

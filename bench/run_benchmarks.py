@@ -9,9 +9,10 @@ the study's bidisperse chute (S = 10), as ratios measured in one invocation.
    identical system.
 2. On each configuration runs, alternating and repeated, hertz/sjkr with and
    without cohesion, pair granular (hertz + coeff_restitution + mindlin) and
-   gran/hertz/history; then hertz/sjkr with neighbor bin against multi; on the
-   N_r = 100 configuration with moving particles: neighbor skins, 1 against 2
-   MPI ranks (two layouts) and hertz/sjkr/omp on 1 against 2 threads.
+   gran/hertz/history; then hertz/sjkr with neighbor bin against multi (with
+   and without comm_modify reduce/multi); on the N_r = 100 configuration with
+   moving particles: neighbor skins, 1 against 2 MPI ranks (two layouts, with
+   and without reduce/multi) and hertz/sjkr/omp on 1 against 2 threads.
 3. Reports Matom-steps/s and the Pair and Neigh times of LAMMPS' timing
    breakdown (median of the repeats) and their ratios to pair granular, as a
    Markdown table (bench/results/benchmarks.md); runs bench_kernel (Google
@@ -28,9 +29,10 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 CHUTE = os.path.join(ROOT, "examples", "chute")
-# N_r -> bulk spheres: the N_r = 20 cell is the study's 5 x 5 x 7 d_p one
-# (4,200 atoms); the larger N_r use fewer bulk spheres to keep preparation short
-CONFIGS = {20: 200, 100: 100, 300: 50}
+# N_r -> bulk spheres: N_r = 20 and 100 are the study's cell (200 bulk spheres
+# on a 5 x 5 d_p base: 4,225 and 20,225 atoms); N_r = 300 uses 50 bulk spheres
+# (15,075 atoms) to keep its preparation short
+CONFIGS = {20: 200, 100: 200, 300: 50}
 STYLES = ["sjkr", "sjkr_dry", "granular", "hertz_history"]
 SKINS = [0.1, 0.05, 0.03]
 SECTIONS = ["styles", "skin", "parallel", "kernel"]
@@ -55,10 +57,11 @@ def lammps(args, lmp, np_=1, cwd=HERE):
 
 
 def prepare(nr, lmp, plugin):
-    cfg = os.path.join(HERE, "configs", "nr{}.restart".format(nr))
+    tag = "nr{}_nb{}".format(nr, CONFIGS[nr])
+    cfg = os.path.join(HERE, "configs", tag + ".restart")
     if os.path.exists(cfg):
         return cfg
-    work = os.path.join(HERE, "configs", "prep_nr{}".format(nr))
+    work = os.path.join(HERE, "configs", "prep_" + tag)
     os.makedirs(work, exist_ok=True)
     print("preparing N_r = {} ({} bulk spheres) ...".format(nr, CONFIGS[nr]), flush=True)
     if not os.path.exists(os.path.join(work, "prepared.restart")):
@@ -93,9 +96,10 @@ def measure(cfg, style, lmp, plugin, steps, neigh="multi", np_=1, threads=0, **d
     perf = PERF.search(block)
     times = {m.group(1): float(m.group(3)) for m in map(TIMING.match, block.splitlines()) if m}
     builds = re.search(r"Neighbor list builds = (\d+)", block)
+    ghosts = re.search(r"Nghost:\s+([0-9.]+) ave", block)
     return dict(loop=float(loop.group(1)), atoms=int(loop.group(4)),
                 matom=float(perf.group(1)), pair=times["Pair"], neigh=times["Neigh"],
-                comm=times["Comm"], builds=int(builds.group(1)))
+                comm=times["Comm"], builds=int(builds.group(1)), ghosts=float(ghosts.group(1)))
 
 
 def median_of(runs, key):
@@ -138,14 +142,15 @@ def main(argv):
                 nr, runs[s][0]["atoms"], s, median_of(runs[s], "matom"), pair,
                 median_of(runs[s], "neigh"), pair / ref, pair / ref_hh))
         # neighbor bin against multi for hertz/sjkr, particles moving as in production
-        nb = {"multi": [], "bin": []}
+        nb = {"multi": dict(neigh="multi"), "multi without reduce/multi": dict(neigh="multi", reduce="no"),
+              "bin": dict(neigh="bin")}
+        nbruns = {n: [] for n in nb}
         for rep in range(a.repeats):
-            for n in nb:
-                nb[n].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, neigh=n, mode="dynamic"))
-        for n in nb:
+            for n, kw in nb.items():
+                nbruns[n].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, mode="dynamic", **kw))
+        for n, r in nbruns.items():
             lines.append("| {} | {} | sjkr, neighbor {}, dynamic | {:.3f} | {:.3f} | {:.3f} | | |".format(
-                nr, nb[n][0]["atoms"], n, median_of(nb[n], "matom"), median_of(nb[n], "pair"),
-                median_of(nb[n], "neigh")))
+                nr, r[0]["atoms"], n, median_of(r, "matom"), median_of(r, "pair"), median_of(r, "neigh")))
     # the rest moves the particles (dynamic mode), as production runs do
     dyn_lines = []
     wants_dynamic = {"skin", "parallel"} & set(a.sections)
@@ -165,20 +170,29 @@ def main(argv):
         cases = [("1 MPI rank", dict(np_=1)),
                  ("2 MPI ranks, columns (`processors * * 1`, balance xy)", dict(np_=2, layout="xy")),
                  ("2 MPI ranks, slabs (`processors 1 1 *`, balance z)", dict(np_=2, layout="z")),
+                 ("1 MPI rank, without reduce/multi", dict(np_=1, reduce="no")),
+                 ("2 MPI ranks, slabs, without reduce/multi", dict(np_=2, layout="z", reduce="no")),
                  ("hertz/sjkr/omp, 1 thread", dict(threads=1)),
                  ("hertz/sjkr/omp, 2 threads", dict(threads=2))]
         par = {name: [] for name, _ in cases}
         for rep in range(a.repeats):
             for name, kw in cases:
                 par[name].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, mode="dynamic", **kw))
-        dyn_lines += ["", "| N_r = 100, hertz/sjkr, multi, dynamic | loop s | loop speed-up | Pair s | Pair speed-up | Comm s |",
-                      "|---|---|---|---|---|---|"]
+        # the best of the repeats too: on a shared machine the least disturbed run
+        dyn_lines += ["", "| N_r = 100, hertz/sjkr, multi, dynamic | loop s | loop speed-up | best loop s | best speed-up | Pair s | Pair speed-up | Comm s | ghosts per rank |",
+                      "|---|---|---|---|---|---|---|---|---|"]
         for name, _ in cases:
-            base = par["hertz/sjkr/omp, 1 thread" if "omp" in name else "1 MPI rank"]
+            if "omp" in name:
+                base = par["hertz/sjkr/omp, 1 thread"]
+            elif "without" in name:
+                base = par["1 MPI rank, without reduce/multi"]
+            else:
+                base = par["1 MPI rank"]
             t, p = median_of(par[name], "loop"), median_of(par[name], "pair")
-            dyn_lines.append("| {} | {:.3f} | {:.2f} | {:.3f} | {:.2f} | {:.3f} |".format(
-                name, t, median_of(base, "loop") / t, p, median_of(base, "pair") / p,
-                median_of(par[name], "comm")))
+            best = min(r["loop"] for r in par[name])
+            dyn_lines.append("| {} | {:.3f} | {:.2f} | {:.3f} | {:.2f} | {:.3f} | {:.2f} | {:.3f} | {:.0f} |".format(
+                name, t, median_of(base, "loop") / t, best, min(r["loop"] for r in base) / best, p,
+                median_of(base, "pair") / p, median_of(par[name], "comm"), median_of(par[name], "ghosts")))
     kernel = []
     bench_kernel = os.path.join(ROOT, "build", "bench_kernel")
     if "kernel" in a.sections and os.path.exists(bench_kernel):

@@ -66,7 +66,7 @@ class PairHertzSJKR : public Pair {
 
   template <class Tally>
   void eval(int iifrom, int iito, double **f, double **torque, bool update_history, Tally &&tally);
-  template <bool UPDATE_HISTORY, bool TANGENTIAL_REDUCE, class Tally>
+  template <bool UPDATE_HISTORY, bool TANGENTIAL_REDUCE, bool SPECIAL, class Tally>
   void eval_loop(int iifrom, int iito, double **f, double **torque, Tally &tally);
 
   void refresh_rigid_masses();

@@ -15,28 +15,38 @@
 #include "force.h"
 #include "neigh_list.h"
 
+#include <type_traits>
+
 namespace LAMMPS_NS {
 
-// the two switches are template arguments so that each of the four loops is
-// compiled without their branches in the contact kernel
+// f(std::true_type) or f(std::false_type): a run-time switch as a template argument
+template <class F> void with_constant(bool b, F &&f)
+{
+  if (b)
+    f(std::true_type());
+  else
+    f(std::false_type());
+}
+
+// The switches become template arguments, so that each loop is compiled
+// without their branches. Without molecules the neighbor lists carry no
+// special-bond bits, and the per-pair lookup of the factor goes.
 template <class Tally>
 void PairHertzSJKR::eval(int iifrom, int iito, double **f, double **torque, bool update_history,
                          Tally &&tally)
 {
-  if (update_history) {
-    if (tangential_reduce)
-      eval_loop<true, true>(iifrom, iito, f, torque, tally);
-    else
-      eval_loop<true, false>(iifrom, iito, f, torque, tally);
-  } else {
-    if (tangential_reduce)
-      eval_loop<false, true>(iifrom, iito, f, torque, tally);
-    else
-      eval_loop<false, false>(iifrom, iito, f, torque, tally);
-  }
+  const bool special = atom->molecular != Atom::ATOMIC;
+  with_constant(update_history, [&](auto update) {
+    with_constant(tangential_reduce, [&](auto reduce) {
+      with_constant(special, [&](auto bonds) {
+        eval_loop<decltype(update)::value, decltype(reduce)::value, decltype(bonds)::value>(
+            iifrom, iito, f, torque, tally);
+      });
+    });
+  });
 }
 
-template <bool UPDATE_HISTORY, bool TANGENTIAL_REDUCE, class Tally>
+template <bool UPDATE_HISTORY, bool TANGENTIAL_REDUCE, bool SPECIAL, class Tally>
 void PairHertzSJKR::eval_loop(int iifrom, int iito, double **f, double **torque, Tally &tally)
 {
   namespace gc = granlube::contact;
@@ -76,9 +86,9 @@ void PairHertzSJKR::eval_loop(int iifrom, int iito, double **f, double **torque,
 
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj];
-      const double factor_lj = special_lj[sbmask(j)];
+      const double factor_lj = SPECIAL ? special_lj[sbmask(j)] : 1.0;
       j &= NEIGHMASK;
-      if (factor_lj == 0.0) continue;
+      if (SPECIAL && factor_lj == 0.0) continue;
 
       const double delx = xi - x[j][0];
       const double dely = yi - x[j][1];
@@ -117,7 +127,7 @@ void PairHertzSJKR::eval_loop(int iifrom, int iito, double **f, double **torque,
                              TANGENTIAL_REDUCE, out);
 
       // special bonds between spheres are rare: scale only when they apply
-      if (factor_lj != 1.0)
+      if (SPECIAL && factor_lj != 1.0)
         for (int k = 0; k < 3; k++) {
           out.f[k] *= factor_lj;
           out.torque_i[k] *= factor_lj;

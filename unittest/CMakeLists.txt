@@ -8,6 +8,8 @@ target_link_libraries(test_contact PRIVATE GTest::gtest_main)
 gtest_discover_tests(test_contact TEST_PREFIX "contact." PROPERTIES LABELS unit)
 
 # Layer 2: LAMMPS through its C++ API, with the plugin loaded.
+# looked up anew each configure: LAMMPS_BINARY_DIR may have moved
+unset(LAMMPS_LIBRARY CACHE)
 find_library(LAMMPS_LIBRARY NAMES lammps PATHS ${LAMMPS_BINARY_DIR} NO_DEFAULT_PATH)
 if(NOT LAMMPS_LIBRARY)
   message(WARNING "granlube: no liblammps in LAMMPS_BINARY_DIR='${LAMMPS_BINARY_DIR}': "

@@ -15,7 +15,10 @@ struct Variant {
   const char *newton;
   const char *neighbor;
 };
-const Variant kVariants[] = {{"on", "bin"}, {"off", "bin"}, {"on", "multi"}, {"off", "multi"}};
+// multi/reduce: the chute decks' comm_modify reduce/multi (newton on only), where
+// a bulk-lubricant pair across a cut is found only by the lubricant's owner
+const Variant kVariants[] = {
+    {"on", "bin"}, {"off", "bin"}, {"on", "multi"}, {"off", "multi"}, {"on", "multi/reduce"}};
 
 std::string newton_cmd(const Variant &v) { return fmt::format("newton {}\n", v.newton); }
 
@@ -23,9 +26,11 @@ std::string newton_cmd(const Variant &v) { return fmt::format("newton {}\n", v.n
 std::string neighbor_cmds(const Variant &v)
 {
   std::string s;
-  if (std::string(v.neighbor) == "multi")
+  const std::string neighbor = v.neighbor;
+  if (neighbor == "multi" || neighbor == "multi/reduce") {
     s += "neighbor 0.05 multi\ncomm_modify mode multi vel yes\nneigh_modify collection/type 2 1 2\n";
-  else
+    if (neighbor == "multi/reduce") s += "comm_modify reduce/multi\n";
+  } else
     s += "comm_modify vel yes\nneighbor 0.05 bin\n";
   return s;
 }

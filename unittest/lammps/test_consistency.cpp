@@ -169,11 +169,21 @@ TEST(ParallelConsistency, TwoRanksEqualOneRank)
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2 (ctest mpi.two_ranks)";
-  for (const char *newton : {"on", "off"}) {
+  // the chute decks' settings last: size collections, and ghost lubricant only
+  // as far as lubricant-lubricant contacts reach (reduce/multi), so that each
+  // bulk-lubricant pair across a cut is computed by the lubricant's owner
+  const std::string decks = "neighbor 0.05 multi\n"
+                            "comm_modify mode multi vel yes reduce/multi\n"
+                            "neigh_modify collection/type 2 1 2\n";
+  struct Case {
+    const char *newton;
+    std::string neighbor;
+  } cases[] = {{"on", ""}, {"off", ""}, {"on", decks}};
+  for (const auto &[newton, neighbor] : cases) {
     std::map<long, std::vector<double>> many, one;
     {
       Lammps lmp(MPI_COMM_WORLD);
-      lmp.cmds(mixture(newton));
+      lmp.cmds(mixture(newton) + neighbor);
       lmp.cmd(fmt::format("run {}", kSteps));
       many = lmp.gather("xu");
     }
@@ -194,7 +204,8 @@ TEST(ParallelConsistency, TwoRanksEqualOneRank)
     MPI_Bcast(flat.data(), n, MPI_DOUBLE, 0, MPI_COMM_WORLD);
     for (int k = 0; k < n; k += 4) one[(long) flat[k]] = {flat[k + 1], flat[k + 2], flat[k + 3]};
     ASSERT_EQ(many.size(), 128U);
-    EXPECT_LT(granlube_test::max_abs_diff(many, one), kRoundoff) << "newton " << newton;
+    EXPECT_LT(granlube_test::max_abs_diff(many, one), kRoundoff) << "newton " << newton << "\n"
+                                                                 << neighbor;
   }
 }
 

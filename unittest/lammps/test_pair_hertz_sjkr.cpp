@@ -438,3 +438,46 @@ neigh_modify exclude group body body
   EXPECT_NEAR(v_body * 2.0 + v_free, -v0, 1e-9);    // momentum
   EXPECT_NEAR((v_free - v_body) / v0, 0.7, 0.007);
 }
+
+TEST(PairHertzSJKR, SpecialBondsScaleTheContactForce)
+{
+  if (!LAMMPS_NS::LAMMPS::is_installed_pkg("MOLECULE")) GTEST_SKIP() << "LAMMPS without MOLECULE";
+  // two overlapping, sliding bulk spheres joined by a bond: special_bonds lj f
+  // scales the whole contact force by f (1-2 neighbours); f = 0 removes it
+  auto contact_force = [](const std::string &special) {
+    Lammps lmp;
+    lmp.cmds(fmt::format(R"(
+units lj
+atom_style hybrid sphere bond
+atom_modify map array
+boundary f f f
+comm_modify vel yes
+region box block -5 5 -5 5 -5 5
+create_box 1 box bond/types 1 extra/bond/per/atom 1 extra/special/per/atom 1
+pair_style hertz/sjkr dt_check no
+pair_coeff 1 1 kn {} kt {} e 0.7 mu 0.3
+bond_style zero
+bond_coeff 1
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0.99 0 0
+set atom * diameter 1.0 mass 1.0
+set atom 2 vx -0.1 vy 0.2
+{}
+timestep 1e-5
+run 1
+)",
+                         kKn, kKt, special));
+    return lmp.gather("f")[1];
+  };
+  const auto free = contact_force("");
+  ASSERT_GT(std::fabs(free[0]), 1.0) << "no contact force without the bond";
+  ASSERT_GT(std::fabs(free[1]), 1e-3) << "no tangential force without the bond";
+  const std::string bond = "create_bonds single/bond 1 1 2\n";
+  for (double factor : {0.5, 0.0}) {
+    // coul 1: the pair stays in the neighbor list and the factor is applied
+    const auto scaled =
+        contact_force(bond + fmt::format("special_bonds lj {} 1 1 coul 1 1 1\n", factor));
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(scaled[k], factor * free[k], 1e-12 * std::fabs(free[0])) << "lj " << factor;
+  }
+}
