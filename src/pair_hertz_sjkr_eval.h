@@ -19,6 +19,7 @@
 
 namespace LAMMPS_NS {
 
+namespace granlube_detail {
 // f(std::true_type) or f(std::false_type): a run-time switch as a template argument
 template <class F> void with_constant(bool b, F &&f)
 {
@@ -27,6 +28,7 @@ template <class F> void with_constant(bool b, F &&f)
   else
     f(std::false_type());
 }
+}    // namespace granlube_detail
 
 // The switches become template arguments, so that each loop is compiled
 // without their branches. Without molecules the neighbor lists carry no
@@ -35,6 +37,7 @@ template <class Tally>
 void PairHertzSJKR::eval(int iifrom, int iito, double **f, double **torque, bool update_history,
                          Tally &&tally)
 {
+  using granlube_detail::with_constant;
   const bool special = atom->molecular != Atom::ATOMIC;
   with_constant(update_history, [&](auto update) {
     with_constant(tangential_reduce, [&](auto reduce) {
