@@ -22,6 +22,7 @@ the study's bidisperse chute (S = 10), as ratios measured in one invocation.
 import argparse
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -102,6 +103,28 @@ def measure(cfg, style, lmp, plugin, steps, neigh="multi", np_=1, threads=0, **d
                 comm=times["Comm"], builds=int(builds.group(1)), ghosts=float(ghosts.group(1)))
 
 
+def cpu_speed_ratio(cfg, lmp, plugin):
+    """The same short run pinned to each of the first two CPUs at once: slower
+    loop time over faster. On a shared VM the two virtual CPUs can differ by
+    much, and a 2-rank or 2-thread run waits for the slower one every step."""
+    cpus = sorted(os.sched_getaffinity(0))[:2]
+    if len(cpus) < 2 or not shutil.which("taskset"):
+        return float("nan")
+    args = [lmp, "-in", "in.bench", "-var", "plugin", plugin, "-var", "deckdir", CHUTE,
+            "-var", "config", cfg, "-var", "style", "sjkr", "-var", "mode", "dynamic",
+            "-var", "steps", "300", "-var", "warmup", "10", "-log", "none"]
+    procs = [subprocess.Popen(["taskset", "-c", str(c)] + args, cwd=HERE, env=env(),
+                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+             for c in cpus]
+    loops = []
+    for p in procs:
+        out = p.communicate()[0]
+        if p.returncode != 0:
+            raise SystemExit("run_benchmarks: the pinned CPU probe failed")
+        loops.append(float(LOOP.findall(out)[-1][0]))
+    return max(loops) / min(loops)
+
+
 def median_of(runs, key):
     return statistics.median(r[key] for r in runs)
 
@@ -175,9 +198,14 @@ def main(argv):
                  ("hertz/sjkr/omp, 1 thread", dict(threads=1)),
                  ("hertz/sjkr/omp, 2 threads", dict(threads=2))]
         par = {name: [] for name, _ in cases}
+        ratios = []
         for rep in range(a.repeats):
+            ratios.append(cpu_speed_ratio(cfg, a.lmp, a.plugin))
             for name, kw in cases:
                 par[name].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, mode="dynamic", **kw))
+            print("parallel repeat {}: CPU speed ratio {:.2f}, loop s: {}".format(
+                rep + 1, ratios[-1], ", ".join("{:.3f}".format(par[n][-1]["loop"]) for n, _ in cases)),
+                flush=True)
         # the best of the repeats too: on a shared machine the least disturbed run
         dyn_lines += ["", "| N_r = 100, hertz/sjkr, multi, dynamic | loop s | loop speed-up | best loop s | best speed-up | Pair s | Pair speed-up | Comm s | ghosts per rank |",
                       "|---|---|---|---|---|---|---|---|---|"]
@@ -193,6 +221,15 @@ def main(argv):
             dyn_lines.append("| {} | {:.3f} | {:.2f} | {:.3f} | {:.2f} | {:.3f} | {:.2f} | {:.3f} | {:.0f} |".format(
                 name, t, median_of(base, "loop") / t, best, min(r["loop"] for r in base) / best, p,
                 median_of(base, "pair") / p, median_of(par[name], "comm"), median_of(par[name], "ghosts")))
+        # each repeat on its own: the speed-ups against how unequal the CPUs were
+        cols, slabs, omp1, omp2 = (cases[1][0], cases[2][0], cases[5][0], cases[6][0])
+        dyn_lines += ["", "| repeat | CPU speed ratio (slower / faster) | 1 rank loop s | columns speed-up | slabs speed-up | 2 threads speed-up |",
+                      "|---|---|---|---|---|---|"]
+        for rep in range(a.repeats):
+            one = par["1 MPI rank"][rep]["loop"]
+            dyn_lines.append("| {} | {:.2f} | {:.3f} | {:.2f} | {:.2f} | {:.2f} |".format(
+                rep + 1, ratios[rep], one, one / par[cols][rep]["loop"], one / par[slabs][rep]["loop"],
+                par[omp1][rep]["loop"] / par[omp2][rep]["loop"]))
     kernel = []
     bench_kernel = os.path.join(ROOT, "build", "bench_kernel")
     if "kernel" in a.sections and os.path.exists(bench_kernel):
