@@ -73,10 +73,8 @@ def prepare(nr, lmp, plugin):
                 "-var", "g_prep", "10", "-var", "settle_max", "2", "-var", "settle_block", "0.5",
                 "-var", "settle_tol", "1e-4", "-log", os.path.join(work, "log.lammps")], lmp)
     # then flow for 0.2 time units so the configuration is a flowing one
-    lammps(["-in", "in.bench", "-var", "plugin", plugin, "-var", "deckdir", CHUTE,
-            "-var", "config", os.path.join(work, "prepared.restart"), "-var", "style", "sjkr",
-            "-var", "mode", "dynamic", "-var", "steps", "20000", "-var", "save", "1", "-var", "write", cfg,
-            "-log", "none"], lmp)
+    lammps(bench_args(os.path.join(work, "prepared.restart"), "sjkr", plugin, mode="dynamic",
+                      steps=20000, save=1, write=cfg), lmp)
     return cfg
 
 
@@ -85,12 +83,16 @@ PERF = re.compile(r"Performance:.*?([0-9.]+) Matom-step/s")
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 
 
-def measure(cfg, style, lmp, plugin, steps, neigh="multi", np_=1, threads=0, **deck):
+def bench_args(cfg, style, plugin, **deck):
+    """in.bench on one configuration; deck: further -var NAME VALUE pairs."""
+    return (["-in", "in.bench", "-var", "plugin", plugin, "-var", "deckdir", CHUTE,
+             "-var", "config", cfg, "-var", "style", style, "-log", "none"]
+            + [a for k, v in deck.items() for a in ("-var", k, str(v))])
+
+
+def measure(cfg, style, lmp, plugin, steps, np_=1, threads=0, **deck):
     omp = ["-sf", "omp", "-pk", "omp", str(threads)] if threads else []
-    extra = [a for k, v in deck.items() for a in ("-var", k, str(v))]
-    out = lammps(omp + ["-in", "in.bench", "-var", "plugin", plugin, "-var", "deckdir", CHUTE,
-                  "-var", "config", cfg, "-var", "style", style, "-var", "neigh", neigh,
-                  "-var", "steps", str(steps), "-log", "none"] + extra, lmp, np_)
+    out = lammps(omp + bench_args(cfg, style, plugin, steps=steps, **deck), lmp, np_)
     # the last run's block: the timed run after the warm-up
     block = out[out.rfind("Loop time of"):]
     loop = LOOP.search(block)
@@ -110,9 +112,7 @@ def cpu_speed_ratio(cfg, lmp, plugin):
     cpus = sorted(os.sched_getaffinity(0))[:2]
     if len(cpus) < 2 or not shutil.which("taskset"):
         return float("nan")
-    args = [lmp, "-in", "in.bench", "-var", "plugin", plugin, "-var", "deckdir", CHUTE,
-            "-var", "config", cfg, "-var", "style", "sjkr", "-var", "mode", "dynamic",
-            "-var", "steps", "300", "-var", "warmup", "10", "-log", "none"]
+    args = [lmp] + bench_args(cfg, "sjkr", plugin, mode="dynamic", steps=300, warmup=10)
     procs = [subprocess.Popen(["taskset", "-c", str(c)] + args, cwd=HERE, env=env(),
                               stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
              for c in cpus]
@@ -190,45 +190,44 @@ def main(argv):
                 sk, median_of(r, "loop"), median_of(r, "pair"), median_of(r, "neigh"),
                 median_of(r, "comm"), r[0]["builds"]))
     if cfg and "parallel" in a.sections:
-        cases = [("1 MPI rank", dict(np_=1)),
-                 ("2 MPI ranks, columns (`processors * * 1`, balance xy)", dict(np_=2, layout="xy")),
-                 ("2 MPI ranks, slabs (`processors 1 1 *`, balance z)", dict(np_=2, layout="z")),
-                 ("1 MPI rank, without reduce/multi", dict(np_=1, reduce="no")),
-                 ("2 MPI ranks, slabs, without reduce/multi", dict(np_=2, layout="z", reduce="no")),
-                 ("hertz/sjkr/omp, 1 thread", dict(threads=1)),
-                 ("hertz/sjkr/omp, 2 threads", dict(threads=2))]
-        par = {name: [] for name, _ in cases}
+        one, one_full, omp1 = "1 MPI rank", "1 MPI rank, without reduce/multi", "hertz/sjkr/omp, 1 thread"
+        cols = "2 MPI ranks, columns (`processors * * 1`, balance xy)"
+        slabs = "2 MPI ranks, slabs (`processors 1 1 *`, balance z)"
+        omp2 = "hertz/sjkr/omp, 2 threads"
+        # (name, settings, the case its speed-up is taken against)
+        cases = [(one, dict(np_=1), one),
+                 (cols, dict(np_=2, layout="xy"), one),
+                 (slabs, dict(np_=2, layout="z"), one),
+                 (one_full, dict(np_=1, reduce="no"), one_full),
+                 ("2 MPI ranks, slabs, without reduce/multi", dict(np_=2, layout="z", reduce="no"), one_full),
+                 (omp1, dict(threads=1), omp1),
+                 (omp2, dict(threads=2), omp1)]
+        par = {name: [] for name, _, _ in cases}
         ratios = []
         for rep in range(a.repeats):
             ratios.append(cpu_speed_ratio(cfg, a.lmp, a.plugin))
-            for name, kw in cases:
+            for name, kw, _ in cases:
                 par[name].append(measure(cfg, "sjkr", a.lmp, a.plugin, a.steps, mode="dynamic", **kw))
             print("parallel repeat {}: CPU speed ratio {:.2f}, loop s: {}".format(
-                rep + 1, ratios[-1], ", ".join("{:.3f}".format(par[n][-1]["loop"]) for n, _ in cases)),
+                rep + 1, ratios[-1], ", ".join("{:.3f}".format(par[n][-1]["loop"]) for n, _, _ in cases)),
                 flush=True)
         # the best of the repeats too: on a shared machine the least disturbed run
         dyn_lines += ["", "| N_r = 100, hertz/sjkr, multi, dynamic | loop s | loop speed-up | best loop s | best speed-up | Pair s | Pair speed-up | Comm s | ghosts per rank |",
                       "|---|---|---|---|---|---|---|---|---|"]
-        for name, _ in cases:
-            if "omp" in name:
-                base = par["hertz/sjkr/omp, 1 thread"]
-            elif "without" in name:
-                base = par["1 MPI rank, without reduce/multi"]
-            else:
-                base = par["1 MPI rank"]
+        for name, _, ref in cases:
+            base = par[ref]
             t, p = median_of(par[name], "loop"), median_of(par[name], "pair")
             best = min(r["loop"] for r in par[name])
             dyn_lines.append("| {} | {:.3f} | {:.2f} | {:.3f} | {:.2f} | {:.3f} | {:.2f} | {:.3f} | {:.0f} |".format(
                 name, t, median_of(base, "loop") / t, best, min(r["loop"] for r in base) / best, p,
                 median_of(base, "pair") / p, median_of(par[name], "comm"), median_of(par[name], "ghosts")))
         # each repeat on its own: the speed-ups against how unequal the CPUs were
-        cols, slabs, omp1, omp2 = (cases[1][0], cases[2][0], cases[5][0], cases[6][0])
         dyn_lines += ["", "| repeat | CPU speed ratio (slower / faster) | 1 rank loop s | columns speed-up | slabs speed-up | 2 threads speed-up |",
                       "|---|---|---|---|---|---|"]
         for rep in range(a.repeats):
-            one = par["1 MPI rank"][rep]["loop"]
+            t1 = par[one][rep]["loop"]
             dyn_lines.append("| {} | {:.2f} | {:.3f} | {:.2f} | {:.2f} | {:.2f} |".format(
-                rep + 1, ratios[rep], one, one / par[cols][rep]["loop"], one / par[slabs][rep]["loop"],
+                rep + 1, ratios[rep], t1, t1 / par[cols][rep]["loop"], t1 / par[slabs][rep]["loop"],
                 par[omp1][rep]["loop"] / par[omp2][rep]["loop"]))
     kernel = []
     bench_kernel = os.path.join(ROOT, "build", "bench_kernel")
