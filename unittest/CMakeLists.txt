@@ -54,4 +54,8 @@ if(LAMMPS_EXECUTABLE AND EXISTS /usr/bin/python3 AND NOT GRANLUBE_SANITIZE)
   add_test(NAME chute.workflow
            COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/chute/test_chute_workflow.py ${CMAKE_BINARY_DIR})
   set_tests_properties(chute.workflow PROPERTIES LABELS workflow ENVIRONMENT "${_mpi_env}" TIMEOUT 900)
+  # sweep.py killed at every stage and resumed, Ctrl-C, parameter and argument errors
+  add_test(NAME chute.resume
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/chute/test_resume.py ${CMAKE_BINARY_DIR})
+  set_tests_properties(chute.resume PROPERTIES LABELS workflow ENVIRONMENT "${_mpi_env}" TIMEOUT 900)
 endif()

@@ -1,57 +1,52 @@
 #!/usr/bin/python3
-"""Turns the files in.analysis and in.flow write into the study's quantities
-(one dict per run, profiles as CSV) and draws the plots. Used by sweep.py;
-also runs alone:  examples/chute/aggregate.py RUNDIR [RUNDIR ...]
+"""Turns the files in.flow and in.analysis write into the study's quantities,
+each with a standard error from block means (one dict per run, profiles as
+CSV). Used by sweep.py; also runs alone:
 
-Definitions (doc/chute.md): layers 1 d_p thick; the base top is z = 1; the
-flowing layer runs from the base top to the height where the mixture volume
-fraction falls below half its maximum (linear interpolation between layers);
-v_s is the mixture velocity in the first layer above the base; <phi> and
-<v_x - v_s> are averages over the flowing layer; <Q> = <phi> W h <v_x - v_s>
-in units of d_p^2 sqrt(g d_p); u = sqrt(sum_k <c_k^2> - <c_k>^2).
+    examples/chute/aggregate.py RUNDIR [RUNDIR ...]
+
+Definitions (doc/chute.md): layers dz = 1 d_p thick; the base top is z = 1.
+Per block of snapshots, per layer: means are count-weighted (every sphere in
+every snapshot weighs the same). The flowing layer runs from the base top to
+the height where the mixture volume fraction falls below half its maximum
+(linear interpolation between layers); v_s is the bulk spheres' v_x in the
+first layer above the base (v_s_mix: the mixture's); <phi> and <v_x - v_s> are
+averages over the flowing layer; <Q> = <phi> W h <v_x - v_s> in units of
+d_p^2 sqrt(g d_p); u = sqrt(sum_k <c_k^2> - <c_k>^2). Every quantity is
+computed per block; the value is the mean over the blocks and its error the
+standard error of that mean, std(blocks)/sqrt(n_blocks).
 """
 
 import csv
+import glob
 import math
 import os
 import sys
+import warnings
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import chute_driver as cd  # noqa: E402
+
 RHO_BULK = 6.0 / math.pi    # mass 1 for d_p = 1
-
-
-def read_chunks(path):
-    """Last block of a fix ave/chunk file: array of rows (chunk, coord, count, values...)."""
-    rows, block = [], []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                continue
-            parts = line.split()
-            if len(parts) == 3:    # block header: step nchunks total
-                if block:
-                    rows = block
-                block = []
-            else:
-                block.append([float(x) for x in parts])
-    if block:
-        rows = block
-    return np.array(rows)
-
-
-def read_last_row(path):
-    last = None
-    with open(path) as f:
-        for line in f:
-            if line.strip() and not line.startswith("#"):
-                last = [float(x) for x in line.split()]
-    return last
+SPECIES = ("bulk", "lube", "mix")
 
 
 def read_system(path):
     words = open(path).read().split()
-    return {words[i]: float(words[i + 1]) for i in range(0, len(words) - 1, 2)}
+    out = {}
+    for k in range(0, len(words) - 1, 2):
+        out[words[k]] = float(words[k + 1]) if cd.is_number(words[k + 1]) else words[k + 1]
+    return out
+
+
+def chunk_blocks(path):
+    """fix ave/chunk file -> (steps, {column: array [block, layer]})."""
+    names, blocks = cd.read_blocks(path)
+    steps = [s for s, _ in blocks]
+    data = np.array([rows for _, rows in blocks])
+    return steps, {n: data[:, :, k] for k, n in enumerate(names)}
 
 
 def flowing_layer(z, phi, base_top, dz):
@@ -76,166 +71,199 @@ def layer_weights(z, base_top, h, dz):
     return (hi - lo) / dz
 
 
-def analyze(rundir):
-    sysinfo = read_system(os.path.join(rundir, "system.txt"))
-    lx, ly, dz, base = sysinfo["Lx"], sysinfo["Ly"], sysinfo["dz"], sysinfo["base_top"]
+def ratio(num, den):
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(den > 0, num / np.where(den > 0, den, 1.0), np.nan)
+
+
+def block_quantities(z, cols, lx, ly, dz, base):
+    """The study's quantities for one block. cols[species][name] is a layer
+    array of block-mean sums (Ncount, vx, ..., v_vol, v_volvx)."""
     vbin = lx * ly * dz
-    prof = {s: read_chunks(os.path.join(rundir, "profile_{}.txt".format(s))) for s in ("bulk", "lube", "mix")}
-    sums = {s: read_chunks(os.path.join(rundir, "sums_{}.txt".format(s))) for s in ("bulk", "lube", "mix")}
-    z = sums["mix"][:, 1]
-    phi = {s: sums[s][:, 3] / vbin for s in sums}
+    phi = {s: cols[s]["v_vol"] / vbin for s in SPECIES}
+    mean = {s: {k: ratio(cols[s][k], cols[s]["Ncount"]) for k in
+                ("vx", "vy", "vz", "v_vx2", "v_vy2", "v_vz2")} for s in SPECIES}
     h = flowing_layer(z, phi["mix"], base, dz)
     w = layer_weights(z, base, h, dz)
     first = int(np.argmin(np.abs(z - (base + 0.5 * dz))))
-    v_slip = prof["mix"][first, 3]
-    out = dict(h=h, v_slip=v_slip, nbulk=int(sysinfo["nbulk"]), nlube=int(sysinfo["nlube"]))
-    profile_cols = {"z": z}
-    for s in ("bulk", "lube", "mix"):
-        p = prof[s]
-        count, vx = p[:, 2], p[:, 3]
-        var = sum(p[:, 6 + k] - p[:, 3 + k] ** 2 for k in range(3))
+    v_slip = mean["bulk"]["vx"][first]
+    v_slip_mix = mean["mix"]["vx"][first]
+    if not np.isfinite(v_slip):   # no bulk sphere in the first layer in this block
+        v_slip = v_slip_mix
+    q = dict(h=h, v_slip=v_slip, v_slip_mix=v_slip_mix)
+    profile = {}
+    for s in SPECIES:
+        count = cols[s]["Ncount"]
+        vx = mean[s]["vx"]
+        var = sum(mean[s]["v_vx2" if k == 0 else "v_vy2" if k == 1 else "v_vz2"] -
+                  mean[s][("vx", "vy", "vz")[k]] ** 2 for k in range(3))
         occupied = count > 0
         ww = w * occupied
-        mean_phi = float(np.sum(w * phi[s]) / max(np.sum(w), 1e-300))
-        mean_dv = float(np.sum(ww * (vx - v_slip)) / max(np.sum(ww), 1e-300))
+        q["phi_" + s] = float(np.sum(w * phi[s]) / max(np.sum(w), 1e-300))
+        q["dv_" + s] = float(np.nansum(ww * (vx - v_slip)) / max(np.sum(ww), 1e-300))
         cw = ww * count
-        u = float(math.sqrt(max(np.sum(cw * var) / max(np.sum(cw), 1e-300), 0.0)))
-        flux = sums[s][:, 4] / vbin - phi[s] * v_slip
-        out["phi_" + s] = mean_phi
-        out["dv_" + s] = mean_dv
-        out["Q_" + s] = mean_phi * ly * h * mean_dv
-        out["Qflux_" + s] = float(np.sum(w * flux) * dz * ly)
-        out["u_" + s] = u
-        profile_cols["phi_" + s] = phi[s]
-        profile_cols["vx_" + s] = np.where(occupied, vx, np.nan)
-        profile_cols["dvx_" + s] = np.where(occupied, vx - v_slip, np.nan)
+        q["u_" + s] = float(math.sqrt(max(np.nansum(cw * var) / max(np.sum(cw), 1e-300), 0.0)))
+        q["Q_" + s] = q["phi_" + s] * ly * h * q["dv_" + s]
+        flux = cols[s]["v_volvx"] / vbin - phi[s] * v_slip
+        q["Qflux_" + s] = float(np.sum(w * flux) * dz * ly)
+        profile["phi_" + s] = phi[s]
+        profile["vx_" + s] = vx
+        profile["dvx_" + s] = vx - v_slip
+    return q, profile, w
 
-    g = read_last_row(os.path.join(rundir, "global.txt"))
-    sigma, sigma2 = g[1], g[2]
-    out.update(sigma=sigma, sigma_std=math.sqrt(max(sigma2 - sigma * sigma, 0.0)),
-               n_pp=g[3], n_pl=g[4], n_ll=g[5], Z_p=g[6], Z_l=g[7], sumZ=g[8], contacts=g[9])
 
-    # stress from the production run: P_ab = -(sum of stress*volume)/V_layer
-    stress_file = os.path.join(rundir, "profile_stress.txt")
-    if os.path.exists(stress_file):
-        st = read_chunks(stress_file)
-        pzz = -st[:, 5] / vbin
-        pxz = -st[:, 7] / vbin
-        vxm = np.nan_to_num(profile_cols["vx_mix"])
-        gamma = np.gradient(vxm, z)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            mu = np.where(pzz > 0, np.abs(pxz) / pzz, np.nan)
-            inertial = np.where(pzz > 0, np.abs(gamma) * 1.0 / np.sqrt(pzz / RHO_BULK), np.nan)
-        profile_cols.update(P_zz=pzz, P_xz=pxz, gamma_dot=gamma, mu=mu, I=inertial)
-        inside = (w > 0.99) & np.isfinite(mu)
-        out["mu_layer"] = float(np.nanmean(mu[inside])) if inside.any() else float("nan")
-        out["I_layer"] = float(np.nanmean(inertial[inside])) if inside.any() else float("nan")
+def stress_snapshots(rundir):
+    """Per-snapshot stress profiles from in.flow's segment files: {step: rows}.
+    Segment i covers (start_i, start_{i+1}]: its first step is computed in a
+    run's setup and already belongs to the segment before."""
+    files = sorted(glob.glob(os.path.join(rundir, "stress", "seg.*.txt")),
+                   key=lambda p: int(os.path.basename(p).split(".")[1]))
+    starts = [int(os.path.basename(p).split(".")[1]) for p in files]
+    names, snaps = None, {}
+    for k, path in enumerate(files):
+        end = starts[k + 1] if k + 1 < len(files) else float("inf")
+        names, blocks = cd.read_blocks(path)
+        for step, rows in blocks:
+            if starts[k] < step <= end:
+                snaps[step] = np.array(rows)
+    return names, snaps
 
+
+def mean_se(values):
+    v = np.array([x for x in values if np.isfinite(x)], dtype=float)
+    if len(v) == 0:
+        return float("nan"), float("nan")
+    if len(v) == 1:
+        return float(v[0]), float("nan")
+    return float(v.mean()), float(v.std(ddof=1) / math.sqrt(len(v)))
+
+
+def analyze(rundir):
+    # layers that are empty in every block give NaN means, on purpose
+    with warnings.catch_warnings(), np.errstate(invalid="ignore", divide="ignore"):
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return _analyze(rundir)
+
+
+def _analyze(rundir):
+    sysinfo = read_system(os.path.join(rundir, "system.txt"))
+    lx, ly, dz, base = sysinfo["Lx"], sysinfo["Ly"], sysinfo["dz"], sysinfo["base_top"]
+    state = cd.read_state(rundir)
+    snapevery = int(float(state["snapevery"]))
+    steps, cols = None, {}
+    for s in SPECIES:
+        steps, cols[s] = chunk_blocks(os.path.join(rundir, "profile_{}.txt".format(s)))
+    nblocks = len(steps)
+    z = cols["mix"]["Coord1"][0]
+    per_block, profiles, weights = [], [], []
+    for b in range(nblocks):
+        q, prof, w = block_quantities(z, {s: {k: v[b] for k, v in cols[s].items()} for s in SPECIES},
+                                      lx, ly, dz, base)
+        per_block.append(q)
+        profiles.append(prof)
+        weights.append(w)
+
+    gnames, grows = cd.read_table(os.path.join(rundir, "global.txt"))
+    for b, row in enumerate(grows[:nblocks]):
+        g = dict(zip(gnames, row))
+        per_block[b].update(sigma=g["sigma"], sigma_std=math.sqrt(max(g["sigma2"] - g["sigma"] ** 2, 0.0)),
+                            n_pp=g["n_pp"], n_pl=g["n_pl"], n_ll=g["n_ll"], Z_p=g["Z_p"], Z_l=g["Z_l"],
+                            sumZ=g["sum_Z"], contacts=g["contacts"])
+
+    # stress: per snapshot from in.flow, grouped into the analysis blocks
+    snames, snaps = stress_snapshots(rundir)
+    block_len = steps[0] if steps else 0
+    stress_prof = []
+    if snaps and block_len:
+        col = {n: k for k, n in enumerate(snames)}
+        vbin = lx * ly * dz
+        for b in range(nblocks):
+            rows = [snaps[st] for st in sorted(snaps) if b * block_len < st <= (b + 1) * block_len]
+            if not rows:
+                per_block[b].update(mu_layer=float("nan"), mu_cell=float("nan"), I_layer=float("nan"))
+                stress_prof.append(None)
+                continue
+            arr = np.mean(rows, axis=0)
+            nl = min(len(z), arr.shape[0])
+            pzz = -arr[:nl, col["c_stress[3]"]] / vbin
+            pxz = -arr[:nl, col["c_stress[5]"]] / vbin
+            vx = np.nan_to_num(profiles[b]["vx_mix"][:nl])
+            gamma = np.gradient(vx, z[:nl])
+            with np.errstate(divide="ignore", invalid="ignore"):
+                mu = np.where(pzz > 0, np.abs(pxz) / pzz, np.nan)
+                inertial = np.where(pzz > 0, np.abs(gamma) / np.sqrt(pzz / RHO_BULK), np.nan)
+            inside = (weights[b][:nl] > 0.99) & np.isfinite(mu)
+            per_block[b]["mu_layer"] = float(np.nanmean(mu[inside])) if inside.any() else float("nan")
+            per_block[b]["I_layer"] = float(np.nanmean(inertial[inside])) if inside.any() else float("nan")
+            per_block[b]["mu_cell"] = float(abs(np.sum(pxz)) / np.sum(pzz))
+            stress_prof.append(dict(P_zz=pzz, P_xz=pxz, gamma_dot=gamma, mu=mu, I=inertial))
+
+    out = dict(nbulk=int(sysinfo["nbulk"]), nlube=int(sysinfo["nlube"]), blocks=nblocks,
+               steady=state.get("steady", "unknown"), flow_blocks=int(float(state.get("nblock", 0))),
+               snapevery=snapevery)
+    for key in per_block[0]:
+        m, se = mean_se([q.get(key, float("nan")) for q in per_block])
+        out[key] = m
+        out[key + "_err"] = se
+
+    # rain: the share of the lubricant in the free-fall zone, last flow window
+    snames_f, srows = cd.read_table(os.path.join(rundir, "steady.txt"))
+    if srows:
+        last = {int(r[0]): r for r in srows}     # a block rerun after a kill appears twice
+        rows = [last[k] for k in sorted(last)][-4:]
+        out["rain_fraction"] = float(np.mean([r[snames_f.index("rain_fraction")] for r in rows]))
+
+    # profiles: block means, with standard errors for v_x and phi
+    profile_cols = {"z": z}
+    for key in profiles[0]:
+        stack = np.array([p[key] for p in profiles])
+        with np.errstate(invalid="ignore"):
+            profile_cols[key] = np.nanmean(stack, axis=0) if np.isfinite(stack).any() else stack[0]
+            if nblocks > 1 and (key.startswith("vx_") or key.startswith("phi_")):
+                n = np.sum(np.isfinite(stack), axis=0)
+                profile_cols[key + "_err"] = np.where(n > 1, np.nanstd(stack, axis=0, ddof=1) /
+                                                      np.sqrt(np.maximum(n, 1)), np.nan)
+    valid = [p for p in stress_prof if p is not None]
+    if valid:
+        for key in valid[0]:
+            profile_cols[key] = np.nanmean(np.array([p[key] for p in valid]), axis=0)
+    n = len(z)
     with open(os.path.join(rundir, "profiles.csv"), "w", newline="") as f:
         wr = csv.writer(f)
         keys = list(profile_cols.keys())
         wr.writerow(keys)
-        for k in range(len(z)):
-            wr.writerow(["{:.6g}".format(profile_cols[c][k]) for c in keys])
-
-    histo = os.path.join(rundir, "sigma_histo.txt")
-    if os.path.exists(histo):
-        out["sigma_histo"] = os.path.relpath(histo, rundir)
+        for k in range(n):
+            wr.writerow(["{:.6g}".format(profile_cols[c][k]) if k < len(profile_cols[c]) else "nan"
+                         for c in keys])
     return out
 
 
-TABLE_COLUMNS = ["Nr", "Nr_per_saturation", "Q_mix", "Q_bulk", "Q_lube", "Qflux_mix", "h", "v_slip",
-                 "phi_mix", "phi_bulk", "phi_lube", "u_mix", "u_bulk", "sigma", "n_pp", "n_pl", "n_ll",
-                 "Z_p"]
+TABLE_COLUMNS = ["Nr", "Nr_per_saturation", "steady", "Qflux_mix", "Q_mix", "Q_bulk", "h", "v_slip",
+                 "phi_mix", "u_mix", "sigma", "n_pp", "n_pl", "n_ll", "Z_p", "mu_cell"]
+
+
+def cell(r, k):
+    v = r.get(k, "")
+    if isinstance(v, str):
+        return v
+    err = r.get(k + "_err")
+    if err is not None and isinstance(err, float) and math.isfinite(err):
+        return "{:.3g} ± {:.2g}".format(v, err)
+    return "{:.3g}".format(v)
 
 
 def table(results):
     """The main columns of results.csv as a Markdown table, cohesive runs first."""
-    lines = ["| cohesion | " + " | ".join(TABLE_COLUMNS) + " |",
-             "|---" * (len(TABLE_COLUMNS) + 1) + "|"]
+    lines = ["| cohesion | C | " + " | ".join(TABLE_COLUMNS) + " |",
+             "|---" * (len(TABLE_COLUMNS) + 2) + "|"]
     for r in sorted(results, key=lambda r: (-r["cohesion"], r["Nr"])):
-        cells = ["yes" if r["cohesion"] else "no"] + ["{:.3g}".format(r[k]) for k in TABLE_COLUMNS]
+        cells = ["yes" if r["cohesion"] else "no", "{:g}".format(r["C"])] + [cell(r, k) for k in TABLE_COLUMNS]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
-
-
-def plot(outdir, results):
-    """The paper's figures against N_r and N_r/(4 S^2); returns the PNG paths."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    pdir = os.path.join(outdir, "plots")
-    os.makedirs(pdir, exist_ok=True)
-    made = []
-    series = {}
-    for r in results:
-        series.setdefault(r["cohesion"], []).append(r)
-    figures = [
-        ("flow_rate", "<Q> / d_p^2 sqrt(g d_p)", ["Q_bulk", "Q_lube", "Q_mix"]),
-        ("layer_thickness", "flowing layer h / d_p", ["h"]),
-        ("volume_fraction", "<phi>", ["phi_bulk", "phi_lube", "phi_mix"]),
-        ("rms_velocity", "u / sqrt(g d_p)", ["u_bulk", "u_lube", "u_mix"]),
-        ("coverage", "<sigma>", ["sigma"]),
-        ("contacts", "contacts", ["n_pp", "n_pl", "n_ll"]),
-        ("coordination", "coordination", ["Z_p", "Z_l"]),
-    ]
-    for xkey, xlabel in (("Nr", "N_r"), ("Nr_per_saturation", "N_r / (4 S^2)")):
-        for name, ylabel, keys in figures:
-            fig, ax = plt.subplots(figsize=(5, 3.6))
-            for coh, rows in sorted(series.items()):
-                rows = sorted(rows, key=lambda r: r["Nr"])
-                x = [r[xkey] for r in rows]
-                for k in keys:
-                    y = [r[k] for r in rows]
-                    style = "-o" if coh else "--s"
-                    ax.plot(x, y, style, label="{} ({})".format(k, "cohesion" if coh else "no cohesion"))
-            ax.set_xlabel(xlabel)
-            ax.set_ylabel(ylabel)
-            ax.legend(fontsize=7)
-            fig.tight_layout()
-            path = os.path.join(pdir, "{}_vs_{}.png".format(name, xkey))
-            fig.savefig(path, dpi=110)
-            plt.close(fig)
-            made.append(path)
-    # per-run profiles, one panel per series (cohesion, no cohesion), cut at the
-    # top of the thickest flowing layer (the cell above holds only falling lubricant)
-    ztop = max(r["h"] for r in results) + 2.0
-    profiles = [("velocity_profiles", "(v_x - v_s) / sqrt(g d_p)", lambda q: q["dvx_mix"]),
-                ("lube_phi_profiles", "phi (lubricant)", lambda q: q["phi_lube"]),
-                ("lube_fraction_profiles", "lubricant share of the sphere volume",
-                 lambda q: q["phi_lube"] / q["phi_mix"] if q["phi_mix"] > 0 else float("nan")),
-                ("mu_of_I", "mu = |P_xz| / P_zz", None)]
-    for name, label, value in profiles:
-        panels = sorted(series.items(), reverse=True)
-        fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.8), squeeze=False)
-        for ax, (coh, rows) in zip(axes[0], panels):
-            for r in sorted(rows, key=lambda r: r["Nr"]):
-                prof = [{k: float(v) for k, v in q.items()}
-                        for q in csv.DictReader(open(os.path.join(outdir, r["run"], "profiles.csv")))]
-                tag = "N_r = {:g}".format(r["Nr"])
-                if value is None:
-                    ax.plot([q["I"] for q in prof], [q["mu"] for q in prof], "o", ms=3, label=tag)
-                    ax.set_xscale("log")
-                    ax.set_xlabel("I")
-                    ax.set_ylabel(label)
-                else:
-                    prof = [q for q in prof if q["z"] - 1.0 <= ztop]
-                    ax.plot([value(q) for q in prof], [q["z"] - 1.0 for q in prof], "-o", ms=3, label=tag)
-                    ax.set_xlabel(label)
-                    ax.set_ylabel("z above base / d_p")
-            ax.set_title("cohesion" if coh else "no cohesion", fontsize=9)
-            ax.legend(fontsize=7)
-        fig.tight_layout()
-        path = os.path.join(pdir, name + ".png")
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        made.append(path)
-    return made
 
 
 if __name__ == "__main__":
     for d in sys.argv[1:]:
         res = analyze(d)
         for k, v in res.items():
-            print("{:>14s} {}".format(k, v))
+            print("{:>16s} {}".format(k, v))

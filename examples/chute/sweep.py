@@ -1,300 +1,318 @@
 #!/usr/bin/python3
 """Sweep driver for the granlube chute: runs in.prepare, in.flow and in.analysis
-for a list of lubricant number ratios N_r, with cohesion on and/or off, under
-mpirun; resumable (finished stages are not repeated, a killed production run
-continues from its last restart file); collects one CSV row per run and plots.
+for a list of lubricant number ratios N_r, with cohesion and/or without, one
+run directory each, and collects one CSV row per run, a Markdown table and
+plots.
 
     examples/chute/sweep.py --preset demo
-    examples/chute/sweep.py --preset paper --np 16 --out results/paper
     examples/chute/sweep.py --preset demo --Nr 0 10 25 50 --cohesion 1 0
-    examples/chute/sweep.py --preset paper --cost     # estimated core-hours only
+    examples/chute/sweep.py --preset paper --np 16 --launcher "srun -n {np}" --out $SCRATCH/paper
+    examples/chute/sweep.py --preset paper --cost      # estimated core-hours only
+
+Resumable at every moment: a run directory records its parameters
+(params.json) and each stage its completion (prepared.restart, "phase done" in
+flow.state, analysis.done), and in.flow continues from its last checkpoint.
+Run the same command again after a kill, a wall-time limit or Ctrl-C; a
+different parameter for an existing run directory is an error, never a silent
+reuse. SIGINT, SIGTERM and SIGHUP stop every running LAMMPS and start nothing
+new (exit 130, 143, 129). A failed run is reported with its log's error, the
+other runs go on, and the CSV holds what finished (exit 1).
 
 Python 3 with numpy and matplotlib from Debian (python3-numpy,
-python3-matplotlib). See doc/chute.md for every quantity.
+python3-matplotlib). See doc/chute.md for every quantity and column.
 """
 
 import argparse
 import concurrent.futures as cf
 import csv
+import hashlib
+import json
 import math
 import os
-import re
 import shutil
-import subprocess
 import sys
-import time
+import threading
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 import aggregate  # noqa: E402
+import chute_driver as cd  # noqa: E402
+import plots  # noqa: E402
 
-# Values are passed to the decks as -var NAME VALUE; lists are swept.
-PRESETS = {
-    # CI-sized: a few seconds, checks the whole workflow end to end
-    "test": dict(S=5, nbulk=32, Nr=[0, 4], cohesion=[1], dt=4e-5, dt_dry=6e-5,
-                 settle_max=0.6, settle_block=0.2, settle_tol=1e-6, block=0.2,
-                 min_blocks=2, max_blocks=3, window=2, travel=1.0, prod_max=1.0,
-                 nsnap=5, nrestart=2, np=1),
-    # tools/demo: one cohesive case with analysis and plots, ~10 min on 2 cores.
-    # S = 5 and N_r = 25 give N_r/(4 S^2) = 0.25, the paper's N_r = 100 at S = 10.
-    "demo": dict(S=5, nbulk=100, Nr=[25], cohesion=[1], dt=2e-5, dt_dry=6e-5,
-                 settle_max=5.0, settle_block=0.5, settle_tol=1e-5, block=1.0,
-                 min_blocks=4, max_blocks=12, window=3, travel=20.0, prod_max=8.0,
-                 nsnap=80, nrestart=4, np=2),
-    # the study: S = 10, ~200 bulk spheres (5 x 5 cell filled to ~7 d_p), its
-    # time steps, >= 2000 d_p of travel and 1000 snapshots (cluster scale)
-    "paper": dict(S=10, nbulk=200, Nr=[0, 100, 300, 600, 1000], cohesion=[1, 0],
-                  dt=1e-5, dt_dry=6e-5, settle_max=40.0, settle_block=0.5,
-                  settle_tol=1e-6, block=1.0, min_blocks=10, max_blocks=2000,
-                  window=5, travel=2000.0, prod_max=1e9, nsnap=1000, nrestart=50,
-                  np=4),
+# What the driver sweeps per preset; the decks' values are in preset.<name>.
+SWEEPS = {
+    "test": dict(Nr=[0, 4], cohesion=[1], np=1),
+    "demo": dict(Nr=[25], cohesion=[1], np=2),
+    "paper": dict(Nr=[0, 100, 300, 600, 1000], cohesion=[1, 0], np=4),
 }
-DECK_VARS = ["S", "nbulk", "settle_max", "settle_block", "settle_tol", "block",
-             "min_blocks", "max_blocks", "window", "travel", "prod_max", "nsnap",
-             "nrestart"]
-
-
-def fail(msg):
-    sys.stderr.write("sweep.py: error: " + msg + "\n")
-    sys.exit(2)
+# deck variables the driver sets itself, and the option that sets each
+DRIVER_SET = {"Nr": "--Nr/--Nr-dry", "S": "--S", "plugin": "--plugin", "table": "--table",
+              "out": "--out", "deckdir": "(the driver)", "preset": "--preset", "movie": "--movie"}
+DEFAULT_THROUGHPUT = 6.5e6
 
 
 def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--preset", default="demo", help="test, demo or paper (default demo)")
-    p.add_argument("--Nr", type=float, nargs="+", help="lubricant spheres per bulk sphere")
+                                formatter_class=argparse.RawDescriptionHelpFormatter,
+                                epilog=__doc__.split("\n\n", 1)[1])
+    p.add_argument("--preset", default="demo", choices=sorted(SWEEPS),
+                   help="deck values from examples/chute/preset.<name> and its N_r list (default demo)")
+    p.add_argument("--Nr", type=float, nargs="+", help="N_r of the runs with cohesion (default: the preset's)")
     p.add_argument("--Nr-dry", type=float, nargs="+", dest="Nr_dry",
-                   help="N_r values of the runs without cohesion (default: those of --Nr)")
+                   help="N_r of the runs without cohesion (default: those of --Nr)")
     p.add_argument("--cohesion", type=int, nargs="+", choices=[0, 1],
-                   help="1: bulk-lubricant cohesion (C from the preset or --set C=...), 0: none")
-    p.add_argument("--S", type=float, help="size ratio d_p/d_l")
-    p.add_argument("--np", type=int, help="MPI ranks per run")
+                   help="series to run: 1 with bulk-lubricant cohesion (the table's C, or --set C=...), "
+                        "0 without (default: the preset's)")
+    p.add_argument("--S", type=float, help="size ratio d_p/d_l (default: the preset's)")
+    p.add_argument("--np", type=int, help="MPI ranks per run (default: the preset's)")
+    p.add_argument("--launcher", default=cd.DEFAULT_LAUNCHER,
+                   help="MPI launcher for --np > 1, {np} is replaced (default '%(default)s'; "
+                        "MPICH: 'mpiexec -n {np}', Slurm: 'srun -n {np}')")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                   help="override a preset value or pass any deck variable")
+                   help="a deck variable for every run; --set list prints them all")
     p.add_argument("--parallel", type=int, default=1,
-                   help="independent runs side by side (each with --np ranks)")
+                   help="independent runs side by side, each with --np ranks (default 1)")
     p.add_argument("--out", help="results directory (default results/<preset>)")
     p.add_argument("--publish", metavar="DIR",
                    help="also copy results.csv and results.md (as DIR.csv, DIR.md) and the plots (into DIR/)")
-    p.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
-    p.add_argument("--plugin", default=os.path.join(ROOT, "build", "granlubeplugin.so"))
-    p.add_argument("--table", default=os.path.join(ROOT, "potentials", "paper_table2.sjkr"))
-    p.add_argument("--movie", action="store_true", help="side-view movie (needs ffmpeg)")
+    p.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"),
+                   help="LAMMPS executable (default build/lmp)")
+    p.add_argument("--plugin", default=os.path.join(ROOT, "build", "granlubeplugin.so"),
+                   help="granlube plugin (default build/granlubeplugin.so)")
+    p.add_argument("--table", default=os.path.join(ROOT, "potentials", "paper_table2.sjkr"),
+                   help="hertz/sjkr table file (default potentials/paper_table2.sjkr)")
+    p.add_argument("--movie", action="store_true", help="side-view movie of the snapshots (LAMMPS with FFmpeg)")
     p.add_argument("--cost", action="store_true",
-                   help="print the estimated cost from a measured throughput and stop")
-    p.add_argument("--throughput", type=float, default=None,
-                   help="atom-steps per core-second for --cost (default 6.5e6: the full-size N_r = 300 cell, doc/chute.md)")
+                   help="print the estimated core-hours per run from --throughput and stop")
+    p.add_argument("--throughput", type=float, default=DEFAULT_THROUGHPUT,
+                   help="atom-steps per core-second for --cost (default %(default)g: the full-size "
+                        "N_r = 300 cell, doc/chute.md)")
     return p.parse_args(argv)
 
 
+def table_cohesion(path):
+    """C of the bulk-lubricant entry of a table file (positional or keyword line)."""
+    with open(path) as f:
+        for line in f:
+            words = line.split("#")[0].split()
+            if len(words) >= 3 and sorted(words[:2]) == ["bulk", "lube"]:
+                if "cohesion" in words:
+                    return float(words[words.index("cohesion") + 1])
+                if len(words) >= 7 and cd.is_number(words[6]):
+                    return float(words[6])
+                return 0.0
+    raise cd.UsageError("no 'bulk lube' entry in table {}".format(path))
+
+
 def build_config(args):
-    if args.preset not in PRESETS:
-        fail("unknown preset '{}' (choose from {})".format(args.preset, ", ".join(PRESETS)))
-    cfg = dict(PRESETS[args.preset])
-    if args.Nr is not None:
-        cfg["Nr"] = args.Nr
-    cfg["Nr_dry"] = args.Nr_dry if args.Nr_dry is not None else cfg["Nr"]
-    if args.cohesion is not None:
-        cfg["cohesion"] = args.cohesion
-    if args.S is not None:
-        cfg["S"] = args.S
-    if args.np is not None:
-        cfg["np"] = args.np
-    extra = {}
+    known = cd.deck_variables()
+    if args.set == ["list"]:
+        for name, (default, comment) in sorted(known.items()):
+            if name not in DRIVER_SET:
+                print("{:18s} {:12s} {}".format(name, default, comment))
+        sys.exit(0)
+    sweep = dict(SWEEPS[args.preset])
+    values = {k: d for k, (d, _) in known.items()}
+    values.update(cd.preset_values(args.preset))
+    given = {}
     for item in args.set:
-        if "=" not in item:
-            fail("--set needs NAME=VALUE, got '{}'".format(item))
-        k, v = item.split("=", 1)
-        if k in cfg and not isinstance(cfg[k], list):
-            cfg[k] = type(cfg[k])(float(v)) if isinstance(cfg[k], (int, float)) else v
-        else:
-            extra[k] = v
-    cfg["extra"] = extra
-    for nr in cfg["Nr"] + cfg["Nr_dry"]:
-        if nr < 0 or not math.isfinite(nr):
-            fail("N_r must be >= 0, got {}".format(nr))
-    if cfg["S"] < 1:
-        fail("size ratio S must be >= 1, got {}".format(cfg["S"]))
-    if cfg["np"] < 1:
-        fail("--np must be >= 1, got {}".format(cfg["np"]))
+        name, eq, value = item.partition("=")
+        if not eq or not name:
+            raise cd.UsageError("--set needs NAME=VALUE, got '{}'".format(item))
+        if name in DRIVER_SET:
+            raise cd.UsageError("--set {}: the driver sets {} itself; use {}".format(item, name, DRIVER_SET[name]))
+        if name not in known:
+            close = [k for k in known if k.lower() == name.lower() or
+                     (len(k) > 3 and (k.startswith(name[:3]) and abs(len(k) - len(name)) <= 2))]
+            raise cd.UsageError("--set {}: no deck variable '{}'{} (--set list shows them)".format(
+                item, name, " (did you mean {}?)".format(", ".join(close)) if close else ""))
+        given[name] = cd.check_value(name, value, known[name][0])
+    values.update(given)
+    if args.S is not None:
+        values["S"] = repr(args.S)
+    for name in ("S", "nbulk", "dt", "dt_dry", "travel", "prod_max", "nsnap", "block"):
+        if not cd.is_number(values[name]):
+            raise cd.UsageError("{} = {} is not a finite number".format(name, values[name]))
+    if float(values["S"]) < 1:
+        raise cd.UsageError("size ratio S must be >= 1, got {}".format(values["S"]))
+    if float(values["nbulk"]) < 1:
+        raise cd.UsageError("nbulk must be >= 1, got {}".format(values["nbulk"]))
+    for name in ("dt", "dt_dry", "travel", "prod_max", "block"):
+        if float(values[name]) <= 0:
+            raise cd.UsageError("{} must be > 0, got {}".format(name, values[name]))
+    nr = args.Nr if args.Nr is not None else sweep["Nr"]
+    nr_dry = args.Nr_dry if args.Nr_dry is not None else nr
+    for option, lst in (("--Nr", nr), ("--Nr-dry", nr_dry)):
+        for x in lst:
+            if not math.isfinite(x) or x < 0:
+                raise cd.UsageError("N_r must be >= 0, got {} in {}".format(x, option))
+        if len(set(lst)) != len(lst):
+            raise cd.UsageError("{} lists a value twice: {}".format(option, " ".join("{:g}".format(x) for x in lst)))
+    np_ = args.np if args.np is not None else sweep["np"]
+    if np_ < 1:
+        raise cd.UsageError("--np must be >= 1, got {}".format(np_))
     if args.parallel < 1:
-        fail("--parallel must be >= 1, got {}".format(args.parallel))
-    if cfg["nbulk"] < 1:
-        fail("nbulk must be >= 1, got {}".format(cfg["nbulk"]))
-    return cfg
+        raise cd.UsageError("--parallel must be >= 1, got {}".format(args.parallel))
+    if not (math.isfinite(args.throughput) and args.throughput > 0):
+        raise cd.UsageError("--throughput must be > 0, got {}".format(args.throughput))
+    cd.launcher_prefix(args.launcher, 2)
+    return dict(values=values, given=given, Nr=nr, Nr_dry=nr_dry,
+                cohesion=args.cohesion if args.cohesion is not None else sweep["cohesion"], np=np_)
 
 
 def run_name(S, nr, coh):
     return "S{:g}_Nr{:g}_coh{}".format(S, nr, coh)
 
 
-def mpi_prefix(np_):
-    if np_ <= 1:
-        return []
-    cmd = ["mpirun", "-np", str(np_), "--oversubscribe"]
-    return cmd
+def run_params(cfg, args, nr, coh, table_c):
+    """What a run directory is made of: every deck value and the table's hash."""
+    values = dict(cfg["values"])
+    values["Nr"] = repr(nr)
+    values["C"] = "0" if not coh else values["C"]
+    with open(args.table, "rb") as f:
+        digest = hashlib.sha256(f.read()).hexdigest()
+    return dict(preset=args.preset, cohesion=coh, np=cfg["np"], C_used=float(values["C"]) if coh and
+                values["C"] != "table" else (table_c if coh else 0.0),
+                table=os.path.abspath(args.table), table_sha256=digest,
+                deck={k: v for k, v in sorted(values.items()) if k not in DRIVER_SET or k in ("Nr", "S")})
 
 
-def lammps_env():
-    env = dict(os.environ)
-    env.setdefault("OMP_NUM_THREADS", "1")
-    if hasattr(os, "geteuid") and os.geteuid() == 0:
-        env["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
-        env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
-    return env
-
-
-THERMO = re.compile(r"^\s*(\d+)\s+[-+0-9.eE]")
-
-
-def run_lammps(label, cmd, logfile, end_step=None):
-    """Run LAMMPS, stream its screen output to a log, report progress."""
-    t0 = time.time()
-    last_report = 0.0
-    first_step = None
-    with open(logfile, "a") as log:
-        log.write("# " + " ".join(cmd) + "\n")
-        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                text=True, env=lammps_env(), bufsize=1)
-        for line in proc.stdout:
-            log.write(line)
-            m = THERMO.match(line)
-            if m:
-                step = int(m.group(1))
-                if first_step is None:
-                    first_step = step
-                now = time.time()
-                if now - last_report > 20:
-                    last_report = now
-                    msg = "  {} step {}".format(label, step)
-                    if end_step and step > first_step:
-                        rate = (step - first_step) / (now - t0)
-                        msg += " of {} (ETA {:.0f} s)".format(end_step, (end_step - step) / rate)
-                    print(msg, flush=True)
-            if line.startswith("ERROR") or "WARNING: no steady" in line or line.startswith("production"):
-                print("  " + line.rstrip(), flush=True)
-        rc = proc.wait()
-    if rc != 0:
-        fail("{} failed (exit {}); see {}".format(label, rc, logfile))
-    return time.time() - t0
-
-
-def read_vars(path):
-    values = {}
+def check_params(rundir, params):
+    path = os.path.join(rundir, "params.json")
+    if not os.path.exists(path):
+        return
     with open(path) as f:
-        for line in f:
-            parts = line.split()
-            if len(parts) >= 4 and parts[0] == "variable":
-                values[parts[1]] = parts[-1]
-    return values
+        old = json.load(f)
+    # the rank count does not change the physics; everything else does
+    flat_old = dict(old.get("deck", {}), table_sha256=old.get("table_sha256"), cohesion=old.get("cohesion"))
+    flat_new = dict(params["deck"], table_sha256=params["table_sha256"], cohesion=params["cohesion"])
+    diff = ["{}={} (this call: {})".format(k, flat_old.get(k), flat_new.get(k))
+            for k in sorted(set(flat_old) | set(flat_new)) if flat_old.get(k) != flat_new.get(k)]
+    if diff:
+        raise cd.UsageError("{} was run with {}; use another --out or delete that directory".format(
+            rundir, ", ".join(diff)))
 
 
-def run_one(cfg, args, outdir, nr, coh, index, total):
-    name = run_name(cfg["S"], nr, coh)
+class Progress:
+    """Elapsed time and an estimate of what is left, from the first run on."""
+
+    def __init__(self, total, parallel):
+        self.t0 = cd.now()
+        self.total, self.parallel = total, parallel
+        self.finished = 0
+        self.lock = threading.Lock()
+
+    def run_done(self):
+        with self.lock:
+            self.finished += 1
+            elapsed = cd.now() - self.t0
+            left = self.total - self.finished
+            eta = elapsed / self.finished * left / min(self.parallel, max(left, 1)) * min(self.parallel, self.total) \
+                if left else 0.0
+            print("[{}/{} runs done, {} elapsed, about {} left]".format(
+                self.finished, self.total, cd.fmt_seconds(elapsed), cd.fmt_seconds(eta)), flush=True)
+
+
+def stage_reporter(label, end_step=None):
+    t0 = cd.now()
+    last = [t0]
+    first = [None]
+
+    def report(step):
+        now = cd.now()
+        if first[0] is None:
+            first[0] = step
+        if now - last[0] < 30:
+            return
+        last[0] = now
+        msg = "  {} step {}".format(label, step)
+        if end_step and step > first[0]:
+            rate = (step - first[0]) / (now - t0)
+            msg += " of {} (about {} left)".format(end_step, cd.fmt_seconds((end_step - step) / rate))
+        print(msg, flush=True)
+    return report
+
+
+def run_one(stopper, cfg, args, outdir, nr, coh, params, index, total):
+    S = float(cfg["values"]["S"])
+    name = run_name(S, nr, coh)
     rundir = os.path.join(outdir, name)
     os.makedirs(rundir, exist_ok=True)
+    with open(os.path.join(rundir, "params.json"), "w") as f:
+        json.dump(params, f, indent=1, sort_keys=True)
     log = os.path.join(rundir, "sweep.log")
-    dt = cfg["dt_dry"] if nr == 0 else cfg["dt"]
-    common = ["-var", "plugin", args.plugin, "-var", "deckdir", HERE, "-var", "out", rundir,
-              "-var", "dt", repr(dt), "-log", os.path.join(rundir, "log.lammps")]
-    base = mpi_prefix(cfg["np"]) + [args.lmp]
+    base = cd.launcher_prefix(args.launcher, cfg["np"]) + [args.lmp]
+    deck_vars = ["-var", "preset", args.preset, "-var", "plugin", args.plugin, "-var", "deckdir", HERE,
+                 "-var", "out", rundir, "-var", "S", cfg["values"]["S"]]
+    for k, v in cfg["given"].items():
+        if not (k == "C" and not coh):
+            deck_vars += ["-var", k, v]
+    logfile = ["-log", os.path.join(rundir, "log.lammps"), "-echo", "none"]
     print("[{}/{}] {} (np {})".format(index, total, name, cfg["np"]), flush=True)
 
     if not os.path.exists(os.path.join(rundir, "prepared.restart")):
-        deck = ["-in", os.path.join(HERE, "in.prepare"), "-var", "Nr", repr(nr),
-                "-var", "cohesion", str(coh), "-var", "table", args.table]
-        for k in DECK_VARS:
-            deck += ["-var", k, repr(cfg[k])]
-        for k, v in cfg["extra"].items():
-            deck += ["-var", k, v]
-        t = run_lammps(name + " prepare", base + deck + common, log)
-        print("  prepared in {:.0f} s".format(t), flush=True)
+        deck = ["-in", os.path.join(HERE, "in.prepare"), "-var", "Nr", repr(nr), "-var", "table", args.table]
+        if not coh:
+            deck += ["-var", "C", "0"]
+        t0 = cd.now()
+        cd.run_lammps(stopper, name + " prepare", base + deck + deck_vars + logfile, log,
+                      stage_reporter(name + " prepare"))
+        print("  {} prepared in {}".format(name, cd.fmt_seconds(cd.now() - t0)), flush=True)
 
-    if not os.path.exists(os.path.join(rundir, "final.restart")):
-        deck = ["-in", os.path.join(HERE, "in.flow")]
-        for k in DECK_VARS:
-            deck += ["-var", k, repr(cfg[k])]
-        for k, v in cfg["extra"].items():
-            deck += ["-var", k, v]
+    if cd.read_state(rundir).get("phase") != "done":
+        state = cd.read_state(rundir)
+        end = int(float(state["prod_end"])) if state.get("phase") == "production" else None
+        if state:
+            print("  {} resuming the flow ({}) from {}".format(name, state.get("phase"),
+                                                              os.path.basename(state.get("ckpt", ""))), flush=True)
+        t0 = cd.now()
+        cd.run_lammps(stopper, name + " flow", base + ["-in", os.path.join(HERE, "in.flow")] + deck_vars + logfile,
+                      log, stage_reporter(name + " flow", end))
+        print("  {} flow and production in {}".format(name, cd.fmt_seconds(cd.now() - t0)), flush=True)
+
+    if not os.path.exists(os.path.join(rundir, "analysis.done")):
+        deck = ["-in", os.path.join(HERE, "in.analysis")]
         if args.movie:
             deck += ["-var", "movie", "1"]
-        end = None
-        vars_file = os.path.join(rundir, "production.vars")
-        if os.path.exists(vars_file):
-            end = int(float(read_vars(vars_file)["prod_end"]))
-            candidates = [os.path.join(rundir, f) for f in ("resume.a.restart", "resume.b.restart")]
-            candidates = [c for c in candidates if os.path.exists(c)]
-            resume = max(candidates, key=lambda c: os.stat(c).st_mtime_ns) if candidates else \
-                os.path.join(rundir, "production.restart")
-            deck += ["-var", "resume", "1", "-var", "resume_file", resume]
-            print("  resuming production from " + os.path.basename(resume), flush=True)
-        t = run_lammps(name + " flow", base + deck + common, log, end)
-        print("  flow and production in {:.0f} s".format(t), flush=True)
+        t0 = cd.now()
+        cd.run_lammps(stopper, name + " analysis", base + deck + deck_vars + logfile, log)
+        print("  {} analysis in {}".format(name, cd.fmt_seconds(cd.now() - t0)), flush=True)
 
-    if not os.path.exists(os.path.join(rundir, "global.txt")) or \
-            os.path.getmtime(os.path.join(rundir, "global.txt")) < \
-            os.path.getmtime(os.path.join(rundir, "final.restart")):
-        deck = ["-in", os.path.join(HERE, "in.analysis")]
-        for k, v in cfg["extra"].items():
-            deck += ["-var", k, v]
-        t = run_lammps(name + " analysis", base + deck + common, log)
-        print("  analysis in {:.0f} s".format(t), flush=True)
-
-    # identification first, then the deck variables given with --set, then the measurements
-    result = dict(run=name, S=cfg["S"], Nr=nr, Nr_per_saturation=nr / (4 * cfg["S"] ** 2),
-                  cohesion=coh, dt=dt, nbulk_target=cfg["nbulk"])
-    result.update(cfg["extra"])
-    if not coh and "C" in result:
-        result["C"] = 0
+    v = cfg["values"]
+    result = dict(run=name, S=S, Nr=nr, Nr_per_saturation=nr / (4 * S ** 2), cohesion=coh,
+                  C=params["C_used"], tangential_reduce=v["tangential_reduce"], coulomb=v["coulomb"],
+                  dt=float(v["dt"] if nr > 0 else v["dt_dry"]), nbulk_target=int(float(v["nbulk"])))
+    for k in cfg["given"]:
+        if k not in result:
+            result[k] = cfg["given"][k]
     result.update(aggregate.analyze(rundir))
     return result
 
 
 def estimate_cost(cfg, throughput):
     """Core-hours per run from atom count, steps and a measured throughput."""
+    v = {k: float(x) for k, x in cfg["values"].items() if cd.is_number(x)}
     rows = []
-    for nr in cfg["Nr"]:
-        dt = cfg["dt_dry"] if nr == 0 else cfg["dt"]
-        atoms = cfg["nbulk"] * (1 + nr) + 25
-        # settling, steady-state search (assume 30 blocks), production at ~1 d_p/tau
-        time_units = cfg["settle_max"] / 2 + 30 * cfg["block"] + min(cfg["travel"], cfg["prod_max"])
+    for nr in sorted(set(cfg["Nr"]) | set(cfg["Nr_dry"])):
+        dt = v["dt_dry"] if nr == 0 else v["dt"]
+        atoms = int(v["nbulk"] * (1 + nr) + 25)
+        # settling, the steady-state search (assume 30 blocks), production at ~1 d_p per time unit
+        time_units = v["settle_max"] / 2 + 30 * v["block"] + min(v["travel"], v["prod_max"])
         steps = time_units / dt
         rows.append((nr, atoms, steps, atoms * steps / throughput / 3600.0))
     return rows
 
 
-def main(argv):
-    args = parse_args(argv)
-    cfg = build_config(args)
-    if args.cost:
-        thr = args.throughput or 6.5e6
-        print("# preset {}: N_r, atoms, steps, core-hours at {:.3g} atom-steps/core-s".format(
-            args.preset, thr))
-        for nr, atoms, steps, ch in estimate_cost(cfg, thr):
-            print("{:8g} {:9d} {:12.3g} {:10.1f}".format(nr, atoms, steps, ch))
-        return 0
-    for path, what in ((args.lmp, "LAMMPS executable"), (args.plugin, "granlube plugin")):
-        if not os.path.exists(path):
-            fail("{} not found at {} (build with tools/demo or cmake --build build)".format(what, path))
-    outdir = os.path.abspath(args.out or os.path.join(ROOT, "results", args.preset))
-    os.makedirs(outdir, exist_ok=True)
-    runs = [(nr, coh) for coh in cfg["cohesion"] for nr in (cfg["Nr"] if coh else cfg["Nr_dry"])]
-    # without lubricant cohesion changes nothing: run N_r = 0 once, plot it in both series
-    shared_zero = (0, 1) in runs and (0, 0) in runs
-    if shared_zero:
-        runs.remove((0, 0))
-    with cf.ThreadPoolExecutor(max_workers=args.parallel) as pool:
-        futures = [pool.submit(run_one, cfg, args, outdir, nr, coh, k, len(runs))
-                   for k, (nr, coh) in enumerate(runs, 1)]
-        results = [f.result() for f in futures]
+def write_outputs(outdir, results, shared_zero, args):
     csv_path = os.path.join(outdir, "results.csv")
-    keys = list(results[0].keys())
+    keys = []
+    for r in results:
+        keys += [k for k in r if k not in keys]
     with open(csv_path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
-        for r in results:
+        for r in sorted(results, key=lambda r: (-r["cohesion"], r["Nr"])):
             w.writerow(r)
     md_path = os.path.join(outdir, "results.md")
     with open(md_path, "w") as f:
@@ -302,17 +320,87 @@ def main(argv):
     print("results: " + csv_path + ", " + md_path, flush=True)
     series = list(results)
     if shared_zero:
-        series += [dict(r, cohesion=0) for r in results if r["Nr"] == 0 and r["cohesion"] == 1]
-    plots = aggregate.plot(outdir, series)
-    print("plots: " + ", ".join(os.path.relpath(p, outdir) for p in plots), flush=True)
+        series += [dict(r, cohesion=0, C=0.0) for r in results if r["Nr"] == 0 and r["cohesion"] == 1]
+    made = plots.sweep_plots(outdir, series)
+    print("plots: " + ", ".join(os.path.relpath(p, outdir) for p in made), flush=True)
     if args.publish:
         dest = os.path.abspath(args.publish)
         os.makedirs(dest, exist_ok=True)
         shutil.copy(csv_path, dest + ".csv")
         shutil.copy(md_path, dest + ".md")
-        for p in plots:
+        for p in made:
             shutil.copy(p, dest)
         print("published: " + dest, flush=True)
+
+
+def main(argv):
+    args = parse_args(argv)
+    try:
+        cfg = build_config(args)
+        if args.cost:
+            print("# preset {}: N_r, atoms, steps, core-hours at {:.3g} atom-steps/core-s".format(
+                args.preset, args.throughput))
+            for nr, atoms, steps, ch in estimate_cost(cfg, args.throughput):
+                print("{:8g} {:9d} {:12.3g} {:10.1f}".format(nr, atoms, steps, ch))
+            return 0
+        for path, what in ((args.lmp, "LAMMPS executable"), (args.plugin, "granlube plugin"),
+                           (args.table, "table file")):
+            if not os.path.exists(path):
+                raise cd.UsageError("{} not found at {} (build with tools/demo or cmake --build build)".format(
+                    what, path))
+        table_c = table_cohesion(args.table)
+        outdir = os.path.abspath(args.out or os.path.join(ROOT, "results", args.preset))
+        try:
+            os.makedirs(outdir, exist_ok=True)
+            probe = os.path.join(outdir, ".write-test")
+            open(probe, "w").close()
+            os.remove(probe)
+        except OSError as e:
+            raise cd.UsageError("cannot write to --out {}: {}".format(outdir, e.strerror))
+        runs = [(nr, coh) for coh in cfg["cohesion"] for nr in (cfg["Nr"] if coh else cfg["Nr_dry"])]
+        # without lubricant cohesion changes nothing: run N_r = 0 once, plot it in both series
+        shared_zero = (0, 1) in runs and (0, 0) in runs
+        if shared_zero:
+            runs.remove((0, 0))
+        S = float(cfg["values"]["S"])
+        params = {}
+        for nr, coh in runs:
+            params[(nr, coh)] = run_params(cfg, args, nr, coh, table_c)
+            check_params(os.path.join(outdir, run_name(S, nr, coh)), params[(nr, coh)])
+    except cd.UsageError as e:
+        cd.die("sweep.py", str(e))
+
+    stopper = cd.Stopper()
+    stopper.install()
+    progress = Progress(len(runs), args.parallel)
+    results, failed = [], []
+
+    def job(k, nr, coh):
+        r = run_one(stopper, cfg, args, outdir, nr, coh, params[(nr, coh)], k, len(runs))
+        progress.run_done()
+        return r
+
+    with cf.ThreadPoolExecutor(max_workers=args.parallel) as pool:
+        futures = {pool.submit(job, k, nr, coh): (nr, coh) for k, (nr, coh) in enumerate(runs, 1)}
+        for fut in cf.as_completed(futures):
+            try:
+                results.append(fut.result())
+            except cd.Interrupted:
+                pass
+            except cd.RunFailed as e:
+                print("FAILED: " + str(e), flush=True)
+                failed.append(futures[fut])
+    if stopper.stopped:
+        import signal
+        name = signal.Signals(stopper.signum).name
+        sys.stderr.write("sweep.py: stopped by {}; every run is resumable: run the same command again\n".format(name))
+        return 128 + stopper.signum
+    if results:
+        write_outputs(outdir, results, shared_zero, args)
+    if failed:
+        sys.stderr.write("sweep.py: {} of {} runs failed: {}\n".format(
+            len(failed), len(runs), ", ".join(run_name(S, nr, coh) for nr, coh in failed)))
+        return 1
     return 0
 
 

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """End-to-end test of the chute workflow at CI size: preparation, flow,
 production, rerun analysis and CSV through examples/chute/sweep.py, then
-sanity checks on the numbers, and the driver's refusal of bad parameters.
+sanity checks on the numbers; and the three decks run by hand, without the
+driver, with their own defaults.
 
     test_chute_workflow.py BUILD_DIR
 """
@@ -14,6 +15,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SWEEP = os.path.join(ROOT, "examples", "chute", "sweep.py")
+CHUTE = os.path.join(ROOT, "examples", "chute")
 
 
 def main(build):
@@ -24,27 +26,38 @@ def main(build):
         if not cond:
             failures.append(what)
 
-    # bad parameters stop before any LAMMPS run, with a message
-    for args, text in ((["--Nr", "-1"], "N_r must be >= 0"), (["--S", "0.5"], "S must be >= 1"),
-                       (["--preset", "huge"], "unknown preset 'huge'"),
-                       (["--Nr-dry", "-2"], "N_r must be >= 0"),
-                       (["--parallel", "0"], "--parallel must be >= 1")):
-        p = subprocess.run([sys.executable, SWEEP, "--preset", "test", "--cost"] + args,
-                           capture_output=True, text=True)
-        check(p.returncode == 2 and text in p.stderr, "sweep.py {} -> '{}'".format(" ".join(args), text))
+    lmp = os.path.join(build, "lmp")
+    plugin = os.path.join(build, "granlubeplugin.so")
+    env = dict(os.environ, OMP_NUM_THREADS="1")
 
     # the decks stop on an unknown MPI layout instead of guessing one
-    chute = os.path.join(ROOT, "examples", "chute")
-    p = subprocess.run([os.path.join(build, "lmp"), "-in", "in.prepare", "-var", "layout", "diagonal",
-                        "-var", "plugin", os.path.join(build, "granlubeplugin.so"), "-log", "none"],
-                       cwd=chute, capture_output=True, text=True)
+    p = subprocess.run([lmp, "-in", "in.prepare", "-var", "layout", "diagonal", "-var", "plugin", plugin,
+                        "-log", "none"], cwd=CHUTE, capture_output=True, text=True, env=env)
     check("ERROR: layout must be xy or z, got diagonal" in p.stdout and p.returncode != 0,
           "in.prepare -var layout diagonal -> error naming the value (exit {})".format(p.returncode))
 
+    # by hand, as doc/chute.md says: the three decks in a directory of their own,
+    # each with its defaults (test preset sizes), no sweep.py
+    hand = os.path.join(build, "chute-by-hand")
+    shutil.rmtree(hand, ignore_errors=True)
+    os.makedirs(hand)
+    for deck in ("in.prepare", "in.flow", "in.analysis"):
+        p = subprocess.run([lmp, "-in", deck, "-var", "plugin", plugin, "-var", "out", hand,
+                            "-var", "preset", "test", "-var", "Nr", "4", "-log", os.path.join(hand, "log." + deck)],
+                           cwd=CHUTE, capture_output=True, text=True, env=env)
+        check(p.returncode == 0 and "ERROR" not in p.stdout, "{} runs by hand (exit {}{})".format(
+            deck, p.returncode, "; " + [l for l in p.stdout.splitlines() if "ERROR" in l][0]
+            if "ERROR" in p.stdout else ""))
+    check(os.path.exists(os.path.join(hand, "analysis.done")), "the decks by hand finish the analysis")
+    p = subprocess.run([lmp, "-in", "in.prepare", "-var", "plugin", plugin, "-var", "out", hand,
+                        "-var", "preset", "test", "-var", "Nr", "4", "-var", "C", "2e4", "-var", "settle_max", "0.2",
+                        "-log", "none"], cwd=CHUTE, capture_output=True, text=True, env=env)
+    check("in.prepare: bulk-lubricant cohesion C = 2e4 from -var C" in p.stdout,
+          "-var C overrides the table's cohesion, and the log says so")
+
     out = os.path.join(build, "chute-test")
     shutil.rmtree(out, ignore_errors=True)
-    cmd = [sys.executable, SWEEP, "--preset", "test", "--out", out,
-           "--lmp", os.path.join(build, "lmp"), "--plugin", os.path.join(build, "granlubeplugin.so")]
+    cmd = [sys.executable, SWEEP, "--preset", "test", "--out", out, "--lmp", lmp, "--plugin", plugin]
     p = subprocess.run(cmd, capture_output=True, text=True)
     print(p.stdout[-3000:], p.stderr[-3000:])
     check(p.returncode == 0, "sweep.py --preset test runs to the end")
@@ -52,8 +65,8 @@ def main(build):
         return 1
     rows = list(csv.DictReader(open(os.path.join(out, "results.csv"))))
     check(len(rows) == 2, "one CSV row per run (N_r = 0 and 4)")
-    rows = {float(r["Nr"]): {k: (float(v) if k not in ("run", "sigma_histo") else v)
-                             for k, v in r.items()} for r in rows}
+    text = ("run", "steady", "tangential_reduce", "coulomb")
+    rows = {float(r["Nr"]): {k: (float(v) if k not in text else v) for k, v in r.items()} for r in rows}
     dry = rows[0.0]
     check(dry["nlube"] == 0 and dry["dt"] == 6e-5 and dry["Qflux_mix"] > 0.0,
           "N_r = 0 runs with the paper's dt = 6e-5 and flows")
@@ -63,25 +76,31 @@ def main(build):
     check(0.0 < r["phi_mix"] < 0.74, "0 < <phi> < 0.74 in the flowing layer ({:.3f})".format(r["phi_mix"]))
     check(r["h"] > 0.0, "flowing layer has a thickness ({:.2f} d_p)".format(r["h"]))
     check(r["Qflux_mix"] > 0.0, "mixture flows down the incline (flux {:.3g})".format(r["Qflux_mix"]))
+    check(r["blocks"] == 3 and r["Qflux_mix_err"] > 0.0,
+          "3 analysis blocks give a standard error ({:.3g})".format(r["Qflux_mix_err"]))
     check(math.isclose(r["sumZ"], 2.0 * r["contacts"], rel_tol=1e-9),
           "sum of Z over atoms = 2 x contacts ({} vs {})".format(r["sumZ"], 2.0 * r["contacts"]))
     check(0.0 <= r["sigma"] <= 1.5, "coverage in range ({:.4f})".format(r["sigma"]))
-    for name in ("flow_rate_vs_Nr.png", "velocity_profiles.png", "mu_of_I.png"):
+    check(r["C"] == 8e4 and r["steady"] in ("yes", "accelerating", "arrested"),
+          "C from the table (8e4) and a steady-state verdict ({}) in the CSV".format(r["steady"]))
+    for name in ("flow_rate_vs_Nr.png", "velocity_profiles.png", "mu_of_I.png", "steady_state.png",
+                 "sigma_histogram.png"):
         check(os.path.exists(os.path.join(out, "plots", name)), "plot " + name)
     check(os.path.exists(os.path.join(out, r["run"], "snapshot.png")), "side-view snapshot image")
     check(r["dt"] == 4e-5, "cohesive run uses its own time step")
 
-    # resumable: a second call finds everything done and repeats nothing; the
-    # run without lubricant serves the no-cohesion series too (cohesion acts
-    # only between bulk and lubricant)
+    # a second call finds everything done and repeats nothing; the run without
+    # lubricant serves the no-cohesion series too (cohesion acts only between
+    # bulk and lubricant)
     pub = os.path.join(out, "published")
     p2 = subprocess.run(cmd + ["--cohesion", "1", "0", "--Nr-dry", "0", "--parallel", "2",
                                "--publish", pub], capture_output=True, text=True)
-    check(p2.returncode == 0 and "prepare" not in p2.stdout and "flow" not in p2.stdout.replace("flow_rate", ""),
+    check(p2.returncode == 0 and "prepare" not in p2.stdout and " flow" not in p2.stdout,
           "a finished run is not repeated, N_r = 0 is not run again without cohesion")
     published = list(csv.DictReader(open(pub + ".csv"))) if os.path.exists(pub + ".csv") else []
     check(len(published) == 2 and os.path.exists(os.path.join(pub, "flow_rate_vs_Nr.png")),
           "--publish copies the CSV ({} rows) and the plots".format(len(published)))
+    print("{} passed, {} failed".format(0 if failures else 1, 1 if failures else 0))
     return 1 if failures else 0
 
 

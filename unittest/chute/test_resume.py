@@ -1,0 +1,223 @@
+#!/usr/bin/python3
+"""sweep.py survives kills: stopped by SIGTERM at each stage (preparation,
+steady-state blocks, production, analysis) and with a checkpoint cut short, a
+rerun of the same command writes the CSV of an uninterrupted run; SIGINT stops
+the whole sweep with nothing orphaned; a changed parameter for an existing run
+directory and bad arguments are clear errors (exit 2).
+
+    test_resume.py BUILD_DIR
+
+Tolerance: on one rank in.flow continues from a checkpoint operation for
+operation as the uninterrupted run does (it also starts a new "run" at every
+checkpoint, and reads back the state it wrote), and preparation and analysis
+are rerun from their start, so the CSV must agree to its printed digits:
+relative 1e-12.
+"""
+import csv
+import glob
+import math
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SWEEP = os.path.join(ROOT, "examples", "chute", "sweep.py")
+RUN = "S5_Nr4_coh1"
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what, flush=True)
+    if not cond:
+        failures.append(what)
+
+
+def read_csv(path):
+    if not os.path.exists(path):
+        return None
+    return list(csv.DictReader(open(path)))
+
+
+def same_rows(a, b):
+    """CSV rows equal: text fields exactly, numbers to relative 1e-12."""
+    if a is None or b is None or len(a) != len(b):
+        return False, "row count"
+    for ra, rb in zip(a, b):
+        if set(ra) != set(rb):
+            return False, "columns"
+        for k in ra:
+            try:
+                x, y = float(ra[k]), float(rb[k])
+            except ValueError:
+                if ra[k] != rb[k]:
+                    return False, "{}: {} vs {}".format(k, ra[k], rb[k])
+                continue
+            if not (x == y or (math.isnan(x) and math.isnan(y)) or math.isclose(x, y, rel_tol=1e-12)):
+                return False, "{}: {} vs {}".format(k, ra[k], rb[k])
+    return True, ""
+
+
+def lammps_alive(out):
+    """LAMMPS processes (or mpirun) still working in the directory out."""
+    p = subprocess.run(["pgrep", "-f", "-a", out + "/"], capture_output=True, text=True)
+    return [l for l in p.stdout.splitlines() if "pgrep" not in l and "test_resume" not in l]
+
+
+def start(cmd):
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            start_new_session=True)
+
+
+def wait_for(proc, cond, timeout=120):
+    t0 = time.time()
+    while not cond():
+        if proc.poll() is not None or time.time() - t0 > timeout:
+            return False
+        time.sleep(0.002)
+    return True
+
+
+def main(build):
+    base = os.path.join(build, "chute-resume")
+    shutil.rmtree(base, ignore_errors=True)
+    os.makedirs(base)
+    common = ["--preset", "test", "--lmp", os.path.join(build, "lmp"),
+              "--plugin", os.path.join(build, "granlubeplugin.so")]
+
+    def sweep(out, *extra):
+        return [sys.executable, SWEEP] + common + ["--out", out, "--Nr", "4"] + list(extra)
+
+    ref = os.path.join(base, "reference")
+    p = subprocess.run(sweep(ref), capture_output=True, text=True)
+    check(p.returncode == 0, "uninterrupted reference run")
+    reference = read_csv(os.path.join(ref, "results.csv"))
+    if reference is None:
+        print(p.stdout[-3000:], p.stderr[-2000:])
+        return 1
+
+    # --- killed by SIGTERM at each stage, then the same command again -------------
+    # (stage, when to kill, "the stage finished anyway")
+    def phase(d):
+        return open(os.path.join(d, "flow.state")).read().split()[3] if os.path.exists(
+            os.path.join(d, "flow.state")) else ""
+    stages = [
+        ("preparation", lambda d: os.path.exists(os.path.join(d, "log.lammps")),
+         lambda d: os.path.exists(os.path.join(d, "prepared.restart"))),
+        ("steady-state blocks", lambda d: glob.glob(os.path.join(d, "ckpt.flow.*")),
+         lambda d: phase(d) == "done"),
+        ("production", lambda d: len(glob.glob(os.path.join(d, "dump", "prod.*"))) >= 3,
+         lambda d: phase(d) == "done"),
+        ("analysis", lambda d: os.path.exists(os.path.join(d, "rerun.list")),
+         lambda d: os.path.exists(os.path.join(d, "analysis.done"))),
+    ]
+    for k, (stage, trigger, finished) in enumerate(stages):
+        out = os.path.join(base, "kill{}".format(k))
+        rundir = os.path.join(out, RUN)
+        proc = start(sweep(out))
+        hit = wait_for(proc, lambda: trigger(rundir))
+        if hit:
+            proc.send_signal(signal.SIGTERM)
+        text = proc.communicate()[0]
+        left = lammps_alive(out)
+        check(hit and proc.returncode == 128 + signal.SIGTERM and not left and not finished(rundir),
+              "SIGTERM during {}: LAMMPS stops at once, sweep.py exits 143 ({}), no LAMMPS left ({})".format(
+                  stage, proc.returncode, len(left)))
+        if not hit:
+            print(text[-2000:])
+        p = subprocess.run(sweep(out), capture_output=True, text=True)
+        ok, why = same_rows(reference, read_csv(os.path.join(out, "results.csv")))
+        check(p.returncode == 0 and ok, "rerun after a kill in {} gives the uninterrupted CSV {}".format(
+            stage, why))
+
+    # --- a kill inside a checkpoint: new restart file cut short, state half written ----
+    out = os.path.join(base, "kill-in-checkpoint")
+    rundir = os.path.join(out, RUN)
+    proc = start(sweep(out))
+    hit = wait_for(proc, lambda: glob.glob(os.path.join(rundir, "ckpt.flow.*")))
+    os.killpg(proc.pid, signal.SIGKILL)   # no chance to clean up
+    proc.wait()
+    time.sleep(0.2)
+    ckpts = glob.glob(os.path.join(rundir, "ckpt.flow.*"))
+    if hit and ckpts:
+        data = open(ckpts[0], "rb").read()
+        with open(os.path.join(rundir, "ckpt.flow.99999999.restart"), "wb") as f:
+            f.write(data[:len(data) // 3])
+        with open(os.path.join(rundir, "flow.state.new"), "w") as f:
+            f.write("variable phase string flow\nvariable ckpt string " + rundir + "/ckpt.flow.99")
+    p = subprocess.run(sweep(out), capture_output=True, text=True)
+    ok, why = same_rows(reference, read_csv(os.path.join(out, "results.csv")))
+    check(hit and p.returncode == 0 and ok,
+          "SIGKILL inside a checkpoint (partial restart file and state) resumes to the uninterrupted CSV " + why)
+
+    # --- Ctrl-C: SIGINT to the process group, and to sweep.py alone -----------------
+    for target in ("group", "sweep.py"):
+        out = os.path.join(base, "sigint-" + target)
+        proc = start([sys.executable, SWEEP] + common + ["--out", out, "--Nr", "4", "0", "--parallel", "1"])
+        first = os.path.join(out, RUN)
+        hit = wait_for(proc, lambda: glob.glob(os.path.join(first, "ckpt.flow.*")))
+        if target == "group":
+            os.killpg(proc.pid, signal.SIGINT)
+        else:
+            proc.send_signal(signal.SIGINT)
+        proc.communicate()
+        second = os.path.join(out, "S5_Nr0_coh1", "prepared.restart")
+        check(hit and proc.returncode == 130 and not os.path.exists(second) and not lammps_alive(out),
+              "SIGINT to the {}: exit 130 ({}), the queued run not started, nothing left running".format(
+                  target, proc.returncode))
+    p = subprocess.run([sys.executable, SWEEP] + common + ["--out", out, "--Nr", "4", "0"],
+                       capture_output=True, text=True)
+    rows = read_csv(os.path.join(out, "results.csv")) or []
+    check(p.returncode == 0 and len(rows) == 2, "after Ctrl-C the same command finishes both runs")
+
+    # --- parameters of an existing run directory ---------------------------------------
+    p = subprocess.run(sweep(ref, "--set", "travel=30", "--set", "C=0"), capture_output=True, text=True)
+    check(p.returncode == 2 and "travel=1.0 (this call: 30)" in p.stderr and "reference" in p.stderr,
+          "changed --set for a finished run: exit 2 naming the parameter ({})".format(p.stderr.strip()[-160:]))
+    p = subprocess.run(sweep(ref, "--table", os.path.join(ROOT, "unittest", "lammps", "missing.sjkr")),
+                       capture_output=True, text=True)
+    check(p.returncode == 2, "a missing table file: exit 2")
+
+    # --- arguments ---------------------------------------------------------------------
+    cases = [
+        (["--set", "Nr=7"], "the driver sets Nr itself"),
+        (["--set", "cohesion=0"], "no deck variable 'cohesion'"),
+        (["--set", "trvel=50"], "no deck variable 'trvel'"),
+        (["--set", "=3"], "--set needs NAME=VALUE"),
+        (["--set", "travel=abc"], "travel needs a finite number"),
+        (["--set", "travel=nan"], "travel needs a finite number"),
+        (["--set", "S=nan"], "the driver sets S itself"),
+        (["--set", "layout=diagonal"], "layout must be one of xy, z"),
+        (["--S", "nan"], "S = nan is not a finite number"),
+        (["--S", "inf"], "S = inf is not a finite number"),
+        (["--S", "0.5"], "S must be >= 1"),
+        (["--Nr", "0", "0.0"], "--Nr lists a value twice"),
+        (["--Nr", "-1"], "N_r must be >= 0"),
+        (["--Nr-dry", "-2"], "N_r must be >= 0"),
+        (["--parallel", "0"], "--parallel must be >= 1"),
+        (["--throughput", "0", "--cost"], "--throughput must be > 0"),
+        (["--throughput", "-1", "--cost"], "--throughput must be > 0"),
+        (["--launcher", "srun -n 4"], "--launcher must contain {np}"),
+        (["--out", "/proc/granlube-test"], "cannot write to --out"),
+    ]
+    for extra, text in cases:
+        p = subprocess.run([sys.executable, SWEEP] + common + extra, capture_output=True, text=True)
+        check(p.returncode == 2 and text in p.stderr and "Traceback" not in p.stderr,
+              "sweep.py {} -> exit 2, '{}' ({})".format(" ".join(extra), text, p.stderr.strip()[-120:]))
+    p = subprocess.run([sys.executable, SWEEP, "--preset", "paper", "--cost", "--Nr", "100", "300"],
+                       capture_output=True, text=True)
+    rows = [l.split() for l in p.stdout.splitlines() if not l.startswith("#")]
+    # 200 bulk x (1 + 100) + 25 base = 20,225 atoms
+    check(p.returncode == 0 and len(rows) == 2 and rows[0][1] == "20225",
+          "--cost with --Nr prints one row per N_r ({})".format(p.stdout.strip()[-200:] or p.stderr[-200:]))
+    p = subprocess.run([sys.executable, SWEEP, "--preset", "test", "--set", "list"], capture_output=True, text=True)
+    check(p.returncode == 0 and "travel" in p.stdout and "mu_band" in p.stdout, "--set list names the deck variables")
+
+    print("{} passed, {} failed".format(0 if failures else 1, 1 if failures else 0))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(os.path.abspath(sys.argv[1])))
