@@ -55,3 +55,12 @@ if(LAMMPS_EXECUTABLE AND EXISTS /usr/bin/python3 AND NOT GRANLUBE_SANITIZE)
            COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/chute/test_chute_workflow.py ${CMAKE_BINARY_DIR})
   set_tests_properties(chute.workflow PROPERTIES LABELS workflow ENVIRONMENT "${_mpi_env}" TIMEOUT 900)
 endif()
+
+# The examples: each collision deck run fresh on 1 and 2 ranks reproduces its
+# reference logs (examples/collision/log.*.g++.1 and .2)
+if(LAMMPS_EXECUTABLE AND EXISTS /usr/bin/python3 AND NOT GRANLUBE_SANITIZE)
+  add_test(NAME examples.reference_logs
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/examples/test_reference_logs.py
+                   ${CMAKE_BINARY_DIR} ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(examples.reference_logs PROPERTIES LABELS workflow ENVIRONMENT "${_mpi_env}" TIMEOUT 300)
+endif()

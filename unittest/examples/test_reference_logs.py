@@ -1,0 +1,174 @@
+#!/usr/bin/python3
+"""Runs every examples/collision deck fresh on 1 and 2 MPI ranks and checks
+that its thermo output and its printed result lines reproduce the reference
+logs log.<date>.<name>.g++.1 and .2 beside it; then checks the restitution
+deck's measurement against potentials/paper_table2.sjkr.
+
+    test_reference_logs.py BUILD_DIR MPIEXEC
+
+Tolerance: one unit in the last printed digit of the reference value. Why it
+is enough and not more: in these decks each sphere touches at most one other,
+so every per-atom force is a single pair term, identical whatever rank
+computes it (hertz/sjkr is exactly antisymmetric in i, j). What 2 ranks change
+is the order of the kinetic-energy sum over <= 6 positive terms, a relative
+rounding of at most 5 x 2^-53 ~ 6e-16; a different compiler or libm changes
+sqrt/pow by an ulp, and a two-body collision does not amplify it (~1e-13 after
+the few thousand steps). Both are far below the 8 digits thermo prints and the
+4 digits of the result lines, so the printed values can differ only by a
+rounding flip of the last digit. A larger difference is a changed result.
+"""
+import glob
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DECKS = os.path.join(ROOT, "examples", "collision")
+TABLE = os.path.join(ROOT, "potentials", "paper_table2.sjkr")
+NUM = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def last_digit_unit(text):
+    """One unit in the last printed digit of a number as printed; None for an integer."""
+    mant, _, exp = text.lower().partition("e")
+    if "." not in mant and not exp:
+        return None
+    decimals = len(mant.partition(".")[2])
+    return 10.0 ** (int(exp or 0) - decimals)
+
+
+def same_number(ref, new):
+    unit = last_digit_unit(ref)
+    if unit is None:
+        return ref == new
+    return abs(float(ref) - float(new)) <= unit * (1 + 1e-9)
+
+
+def parse_log(text, name):
+    """Thermo blocks (header words, rows of number strings) and result lines
+    (the deck's print output, lines starting with '<name>:')."""
+    blocks, results, rows, header = [], [], None, None
+    for line in text.splitlines():
+        words = line.split()
+        if words and words[0] == "Step":
+            header, rows = words, []
+            blocks.append((header, rows))
+        elif rows is not None and words and all(NUM.fullmatch(w) for w in words) and len(words) == len(header):
+            rows.append(words)
+        elif line.startswith("Loop time of"):
+            rows = None
+        elif line.startswith(name + ":"):
+            results.append(line)
+    return blocks, results
+
+
+def compare(ref_text, new_text, name, what, check):
+    ref_blocks, ref_results = parse_log(ref_text, name)
+    new_blocks, new_results = parse_log(new_text, name)
+    check(len(ref_blocks) > 0 and len(ref_results) > 0,
+          "{}: reference log has thermo output and result lines".format(what))
+    check(len(ref_blocks) == len(new_blocks), "{}: {} thermo blocks (fresh run: {})".format(
+        what, len(ref_blocks), len(new_blocks)))
+    bad = []
+    for (rh, rrows), (nh, nrows) in zip(ref_blocks, new_blocks):
+        if rh != nh or len(rrows) != len(nrows):
+            bad.append("thermo header {} x {} rows vs {} x {}".format(rh, len(rrows), nh, len(nrows)))
+            continue
+        for rrow, nrow in zip(rrows, nrows):
+            for col, r, n in zip(rh, rrow, nrow):
+                if not same_number(r, n):
+                    bad.append("step {} {}: reference {} fresh {}".format(rrow[0], col, r, n))
+    check(not bad, "{}: thermo values within one unit of the last digit{}".format(
+        what, "".join("\n       " + b for b in bad[:8])))
+    check(len(ref_results) == len(new_results), "{}: {} result lines (fresh run: {})".format(
+        what, len(ref_results), len(new_results)))
+    for r, n in zip(ref_results, new_results):
+        ok = NUM.sub("#", r) == NUM.sub("#", n) and all(
+            same_number(a, b) for a, b in zip(NUM.findall(r), NUM.findall(n)))
+        check(ok, "{}: '{}'{}".format(what, r, "" if ok else "\n       fresh run: '" + n + "'"))
+    return new_results
+
+
+def table_restitution():
+    e = {}
+    for line in open(TABLE):
+        words = line.split("#")[0].split()
+        if len(words) == 7:
+            e[tuple(sorted(words[:2]))] = float(words[4])
+    return e
+
+
+def main(build, mpiexec):
+    failures = []
+
+    def check(cond, what):
+        print(("ok   " if cond else "FAIL ") + what)
+        if not cond:
+            failures.append(what)
+
+    lmp = os.path.join(build, "lmp")
+    plugin = os.path.join(build, "granlubeplugin.so")
+    decks = sorted(glob.glob(os.path.join(DECKS, "in.*")))
+    check(len(decks) == 3, "three collision decks ({})".format(", ".join(os.path.basename(d) for d in decks)))
+    fresh = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for deck in decks:
+            name = os.path.basename(deck)[3:]
+            for ranks in (1, 2):
+                refs = glob.glob(os.path.join(DECKS, "log.*.{}.g++.{}".format(name, ranks)))
+                check(len(refs) == 1, "{}: one reference log log.<date>.{}.g++.{}".format(name, name, ranks))
+                if len(refs) != 1:
+                    continue
+                log = os.path.join(tmp, "log.{}.{}".format(name, ranks))
+                cmd = [lmp, "-in", os.path.basename(deck), "-log", log, "-screen", "none",
+                       "-var", "plugin", plugin]
+                if ranks == 2:
+                    cmd = [mpiexec, "-np", "2", "--oversubscribe"] + cmd
+                p = subprocess.run(cmd, cwd=DECKS, capture_output=True, text=True, timeout=300)
+                text = open(log).read() if os.path.exists(log) else ""
+                check(p.returncode == 0 and "Total wall time" in text,
+                      "{} on {} rank(s) runs to the end (exit {}){}".format(
+                          name, ranks, p.returncode, "" if p.returncode == 0 else "\n" + text[-1500:] + p.stderr[-1500:]))
+                if p.returncode != 0:
+                    continue
+                fresh[(name, ranks)] = compare(open(refs[0]).read(), text, name,
+                                               "{} on {} rank(s)".format(name, ranks), check)
+
+    # the physics the restitution deck shows: the deck prints the table's e,
+    # not a stale copy; and at dt = 1e-6 (a lubricant contact in ~400 steps)
+    # the measured e is within 1% of the table's (pair_hertz_sjkr.rst: the
+    # Tsuji damping gives e to 1% at any speed). At the deck's dt = 1e-5 the
+    # lubricant-lubricant contact lasts ~40 steps and e = 0.05 comes out 0.047.
+    table = table_restitution()
+    pairs = {"bulk-bulk": ("bulk", "bulk"), "bulk-lube": ("bulk", "lube"), "lube-lube": ("lube", "lube")}
+
+    def measured(lines):
+        out = {}
+        for line in lines:
+            m = re.match(r"restitution: (\S+)\s+e = (\S+)\s+table (\S+)", line)
+            if m and m.group(1) in pairs:
+                out[m.group(1)] = (float(m.group(2)), float(m.group(3)))
+        return out
+
+    for pair, (_, printed) in measured(fresh.get(("restitution", 1), [])).items():
+        want = table[tuple(sorted(pairs[pair]))]
+        check(printed == want, "{}: the deck prints the table's e ({} vs {})".format(pair, printed, want))
+    with tempfile.TemporaryDirectory() as tmp:
+        log = os.path.join(tmp, "log.fine")
+        subprocess.run([lmp, "-in", "in.restitution", "-log", log, "-screen", "none", "-var", "plugin", plugin,
+                        "-var", "dt", "1e-6"], cwd=DECKS, capture_output=True, timeout=300)
+        fine = measured(parse_log(open(log).read(), "restitution")[1]) if os.path.exists(log) else {}
+    check(len(fine) == 3, "in.restitution -var dt 1e-6 prints e for the three pairs")
+    for pair, (e, _) in sorted(fine.items()):
+        want = table[tuple(sorted(pairs[pair]))]
+        check(abs(e - want) <= 0.01 * want,
+              "{}: at dt = 1e-6 measured e = {} within 1% of the table's {}".format(pair, e, want))
+
+    print("{} failure(s)".format(len(failures)))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2]))
