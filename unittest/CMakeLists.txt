@@ -7,6 +7,13 @@ target_include_directories(test_contact PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(test_contact PRIVATE GTest::gtest_main)
 gtest_discover_tests(test_contact TEST_PREFIX "contact." PROPERTIES LABELS unit)
 
+# tools/liggghts2sjkr alone (stdlib Python, no LAMMPS)
+if(EXISTS /usr/bin/python3)
+  add_test(NAME tools.liggghts2sjkr
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/tools/test_liggghts2sjkr.py)
+  set_tests_properties(tools.liggghts2sjkr PROPERTIES LABELS unit)
+endif()
+
 # Layer 2: LAMMPS through its C++ API, with the plugin loaded.
 # looked up anew each configure: LAMMPS_BINARY_DIR may have moved
 unset(LAMMPS_LIBRARY CACHE)
@@ -63,4 +70,8 @@ if(LAMMPS_EXECUTABLE AND EXISTS /usr/bin/python3 AND NOT GRANLUBE_SANITIZE)
            COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/examples/test_reference_logs.py
                    ${CMAKE_BINARY_DIR} ${MPIEXEC_EXECUTABLE})
   set_tests_properties(examples.reference_logs PROPERTIES LABELS workflow ENVIRONMENT "${_mpi_env}" TIMEOUT 300)
+  # a converted table in LAMMPS gives the LIGGGHTS restitution
+  add_test(NAME tools.liggghts2sjkr_lammps
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/tools/test_liggghts2sjkr.py ${CMAKE_BINARY_DIR})
+  set_tests_properties(tools.liggghts2sjkr_lammps PROPERTIES LABELS integration ENVIRONMENT "${_mpi_env}" TIMEOUT 300)
 endif()

@@ -1,0 +1,236 @@
+#!/usr/bin/python3
+"""Tests of tools/liggghts2sjkr.
+
+    test_liggghts2sjkr.py                    the converter alone
+    test_liggghts2sjkr.py BUILD_DIR          also: a converted --explicit table
+                                             loads into LAMMPS and collisions give
+                                             the table's restitution
+
+kn and kt are checked against values worked out here from LIGGGHTS'
+combination rule written per material (1/Y*_ij = 1/(2 Y*_i) + 1/(2 Y*_j) with
+Y*_i = Y_i/(2(1-nu_i^2)), the same for G*), and for one pair against numbers
+done by hand. The table is written with 12 significant digits, so the
+tolerance is a relative 1e-11.
+"""
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+TOOL = os.path.join(ROOT, "tools", "liggghts2sjkr")
+
+# three unlike materials; continuations, comments and a variable as users write them
+SAMPLE = """# LIGGGHTS input: glass, polyethylene, rubber
+units si
+variable Yg equal 6.3e10
+pair_style gran model hertz tangential history cohesion sjkr rolling_friction cdt
+fix m1 all property/global youngsModulus peratomtype ${Yg} 2e9 &
+    1.5e8   # Pa
+fix m2 all property/global poissonsRatio peratomtype 0.25 0.4 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 3 &
+   0.7 0.5 0.3 &
+   0.5 0.6 0.4 &
+   0.3 0.4 0.2
+fix m4 all property/global coefficientFriction peratomtypepair 3 0.3 0.2 0.1 0.2 0.4 0.3 0.1 0.3 0.5
+fix m5 all property/global cohesionEnergyDensity peratomtypepair 3 0 0 1e5  0 0 0  1e5 0 0
+fix m6 all property/global coefficientRollingFriction peratomtypepair 3 0 0 0 0 0 0 0 0 0
+"""
+Y = [6.3e10, 2e9, 1.5e8]
+NU = [0.25, 0.4, 0.45]
+E = [[0.7, 0.5, 0.3], [0.5, 0.6, 0.4], [0.3, 0.4, 0.2]]
+MU = [[0.3, 0.2, 0.1], [0.2, 0.4, 0.3], [0.1, 0.3, 0.5]]
+C = [[0, 0, 1e5], [0, 0, 0], [1e5, 0, 0]]
+
+
+def expected_kn_kt(i, j):
+    ystar = [Y[k] / (2.0 * (1.0 - NU[k] ** 2)) for k in range(3)]
+    gstar = [Y[k] / (4.0 * (2.0 - NU[k]) * (1.0 + NU[k])) for k in range(3)]
+    y_ij = 1.0 / (0.5 / ystar[i] + 0.5 / ystar[j])
+    g_ij = 1.0 / (0.5 / gstar[i] + 0.5 / gstar[j])
+    return 4.0 / 3.0 * y_ij, 8.0 * g_ij
+
+
+def run(args, cwd):
+    return subprocess.run([TOOL] + args, cwd=cwd, capture_output=True, text=True)
+
+
+def table_lines(path):
+    return [l.split() for l in open(path) if l.strip() and not l.startswith("#")]
+
+
+def main(build):
+    failures = []
+
+    def check(cond, what):
+        print(("ok   " if cond else "FAIL ") + what)
+        if not cond:
+            failures.append(what)
+
+    def close(a, b):
+        return math.isclose(a, b, rel_tol=1e-11)
+
+    with tempfile.TemporaryDirectory() as tmp:
+        src = os.path.join(tmp, "in.sample")
+        open(src, "w").write(SAMPLE)
+        names = ["glass", "pe", "rubber"]
+
+        # --explicit: positional lines, kn and kt computed by the converter
+        p = run([src, "-o", "ex.sjkr", "--explicit", "--names", ",".join(names)], tmp)
+        check(p.returncode == 0, "converts the sample (exit {}) {}".format(p.returncode, p.stderr))
+        check("pair_style hertz/sjkr" in p.stdout.splitlines() and
+              "pair_coeff * * ex.sjkr glass pe rubber" in p.stdout.splitlines(),
+              "prints the pair_style and pair_coeff lines")
+        head = open(os.path.join(tmp, "ex.sjkr")).readline()
+        check(re.match(r"# DATE: \d{4}-\d\d-\d\d UNITS: si CONTRIBUTOR: ", head) is not None,
+              "table header in LAMMPS' potential-file format with the script's units: " + head.strip())
+        rows = table_lines(os.path.join(tmp, "ex.sjkr"))
+        check(len(rows) == 6 and all(len(r) == 7 for r in rows), "one positional line per type pair (6)")
+        seen = set()
+        for r in rows:
+            i, j = names.index(r[0]), names.index(r[1])
+            seen.add((min(i, j), max(i, j)))
+            kn, kt = expected_kn_kt(i, j)
+            v = [float(x) for x in r[2:]]
+            check(close(v[0], kn) and close(v[1], kt),
+                  "{} {}: kn = {:.6g}, kt = {:.6g} (expected {:.6g}, {:.6g})".format(r[0], r[1], v[0], v[1], kn, kt))
+            check(v[2:] == [E[i][j], MU[i][j], C[i][j]], "{} {}: e, mu, C from the matrices".format(r[0], r[1]))
+        check(len(seen) == 6, "every pair once")
+        # by hand: like glass, Y* = 6.3e10/(2 x 0.9375) = 3.36e10, G* = 6.3e10/(4 x 1.75 x 1.25) = 7.2e9
+        glass = [r for r in rows if r[:2] == ["glass", "glass"]][0]
+        check(close(float(glass[2]), 4.48e10) and close(float(glass[3]), 5.76e10),
+              "glass glass: kn = 4/3 x 3.36e10 = 4.48e10, kt = 8 x 7.2e9 = 5.76e10")
+        # glass-rubber by hand: 1/Y* = 0.9375/6.3e10 + 0.7975/1.5e8, 1/G* = 2 x 1.75 x 1.25/6.3e10 + 2 x 1.55 x 1.45/1.5e8
+        gr = [r for r in rows if r[:2] == ["glass", "rubber"]][0]
+        kn_gr = 4.0 / 3.0 / (0.9375 / 6.3e10 + 0.7975 / 1.5e8)
+        kt_gr = 8.0 / (4.375 / 6.3e10 + 4.495 / 1.5e8)
+        check(close(float(gr[2]), kn_gr) and close(float(gr[3]), kt_gr),
+              "glass rubber: kn = {:.6g}, kt = {:.6g} by hand".format(kn_gr, kt_gr))
+        check("coefficientRollingFriction is not mapped" in p.stderr and "rolling_friction cdt is not mapped" in p.stderr,
+              "warns about rolling friction (property and model)")
+
+        # default: species lines with E_mod/nu and keyword pair lines
+        p = run([src, "-o", "kw.sjkr"], tmp)
+        rows = table_lines(os.path.join(tmp, "kw.sjkr"))
+        species = {r[1]: r for r in rows if r[0] == "species"}
+        check(p.returncode == 0 and sorted(species) == ["type1", "type2", "type3"],
+              "default names type1..type3, one species line each")
+        check(all(species["type{}".format(k + 1)][2::2] == ["E_mod", "nu"] and
+                  [float(x) for x in species["type{}".format(k + 1)][3::2]] == [Y[k], NU[k]] for k in range(3)),
+              "species NAME E_mod Y nu NU")
+        pairs = [r for r in rows if r[0] != "species"]
+        ok = len(pairs) == 6
+        for r in pairs:
+            i, j = int(r[0][4:]) - 1, int(r[1][4:]) - 1
+            kw = dict(zip(r[2::2], (float(x) for x in r[3::2])))
+            ok = ok and kw == {"e": E[i][j], "mu": MU[i][j], "cohesion": C[i][j]}
+        check(ok, "pair lines 'name_i name_j e COR mu MU cohesion C' for the 6 pairs")
+
+        # errors: exit 2 and a message that names the problem
+        def bad(text, args, message, what):
+            path = os.path.join(tmp, "in.bad")
+            open(path, "w").write(text)
+            p = run([path, "-o", "bad.sjkr"] + args, tmp)
+            check(p.returncode == 2 and message in p.stderr,
+                  "{} -> exit 2, '{}' (got exit {}: {})".format(what, message, p.returncode, p.stderr.strip()[-200:]))
+
+        bad(SAMPLE.replace("${Yg}", "${Yglass}"), [], "variable 'Yglass' is not a number defined",
+            "undefined ${var}")
+        bad(SAMPLE.replace("variable Yg equal 6.3e10", "variable Yg equal 2*v_base").replace("${Yg}", "v_Yg"),
+            [], "variable 'Yg' is not a number", "v_ reference to a formula")
+        bad(SAMPLE.replace("poissonsRatio peratomtype 0.25 0.4 0.45", "poissonsRatio peratomtype 0.25 0.4"),
+            [], "poissonsRatio has 2 values, youngsModulus 3", "peratomtype sizes disagree")
+        bad(SAMPLE.replace("peratomtypepair 3 0.3 0.2 0.1 0.2 0.4 0.3 0.1 0.3 0.5", "peratomtypepair 3 0.3 0.2 0.1 0.2 0.4 0.3 0.1 0.3"),
+            [], "coefficientFriction has 8 values for 3 types, expected 3 x 3 = 9", "N*N count wrong")
+        bad(SAMPLE.replace("   0.5 0.6 0.4 &", "   0.55 0.6 0.4 &"), [],
+            "coefficientRestitution is not symmetric: (1,2) = 0.5 but (2,1) = 0.55", "asymmetric matrix")
+        bad(SAMPLE.replace("0.3 0.4 0.2\n", "0.3 0.4 1.2\n"), [], "coefficientRestitution types 3 3 must be in (0, 1]",
+            "restitution out of range")
+        bad(SAMPLE.replace("fix m4", "#fix m4"), [], "no 'fix ... property/global coefficientFriction'",
+            "missing friction")
+        bad(SAMPLE.replace("fix m5", "#fix m5"), [], "has 'cohesion sjkr' but there is no", "cohesion sjkr without C")
+        bad(SAMPLE, ["--names", "a,b"], "--names gives 2 names for 3 atom types", "--names count")
+        bad(SAMPLE.replace("peratomtype 0.25", "peratomtypepair 0.25"), [], "poissonsRatio must be peratomtype",
+            "wrong property style")
+        bad(SAMPLE.replace("${Yg}", "${Yglass}"), ["--var", "Yglass", "abc"], "is not a number", "--var not a number")
+        p = run([src.replace("in.sample", "in.none"), "-o", "x.sjkr"], tmp)
+        check(p.returncode == 2 and "cannot read" in p.stderr, "missing input -> exit 2")
+
+        # --var gives a value the script takes from the command line
+        path = os.path.join(tmp, "in.var")
+        open(path, "w").write(SAMPLE.replace("${Yg}", "${Yglass}"))
+        p = run([path, "-o", "v.sjkr", "--explicit", "--var", "Yglass", "6.3e10", "--names", ",".join(names)], tmp)
+        check(p.returncode == 0 and table_lines(os.path.join(tmp, "v.sjkr")) == table_lines(os.path.join(tmp, "ex.sjkr")),
+              "--var Yglass 6.3e10 gives the same table")
+        # cohesion given but the pair style has none: LIGGGHTS ignores it, so C = 0
+        open(path, "w").write(SAMPLE.replace(" cohesion sjkr", ""))
+        p = run([path, "-o", "nc.sjkr", "--explicit"], tmp)
+        check(p.returncode == 0 and all(float(r[6]) == 0.0 for r in table_lines(os.path.join(tmp, "nc.sjkr")))
+              and "cohesionEnergyDensity is given but the pair style has no 'cohesion sjkr'" in p.stderr,
+              "cohesionEnergyDensity without 'cohesion sjkr' -> C = 0 and a warning")
+
+        if build:
+            lammps_collision(build, tmp, check)
+
+    print("{} failure(s)".format(len(failures)))
+    return 1 if failures else 0
+
+
+# two materials in SI units, mm spheres; the 1-2 and 2-2 pairs collide head on
+LIGGGHTS_SI = """units si
+pair_style gran model hertz tangential history
+fix m1 all property/global youngsModulus peratomtype 5e6 1e7
+fix m2 all property/global poissonsRatio peratomtype 0.3 0.45
+fix m3 all property/global coefficientRestitution peratomtypepair 2 0.9 0.6 0.6 0.5
+fix m4 all property/global coefficientFriction peratomtypepair 2 0.5 0.3 0.3 0.2
+"""
+DECK = """plugin load {plugin}
+units si
+atom_style sphere
+atom_modify map array
+boundary f f f
+comm_modify vel yes
+timestep 1e-6
+region box block -0.01 0.01 -0.005 0.015 -0.005 0.005
+create_box 2 box
+create_atoms 1 single -0.001 0 0
+create_atoms 2 single 0.00101 0 0
+create_atoms 2 single -0.001 0.01 0
+create_atoms 2 single 0.00101 0.01 0
+set group all diameter 0.002
+set group all density 2500
+group movers id 2 4
+velocity movers set -0.5 0 0 units box
+pair_style hertz/sjkr
+pair_coeff * * {table} soft hard
+fix 1 all nve/sphere
+run 1000
+print "e12 $(-(vx[2]-vx[1])/-0.5:%.6f)"
+print "e22 $(-(vx[4]-vx[3])/-0.5:%.6f)"
+"""
+
+
+def lammps_collision(build, tmp, check):
+    """A converted --explicit table in LAMMPS: e within 1% of the table's
+    (pair_hertz_sjkr.rst: 1% at any speed; here ~270 steps per contact)."""
+    src = os.path.join(tmp, "in.si")
+    open(src, "w").write(LIGGGHTS_SI)
+    p = run([src, "-o", "si.sjkr", "--explicit", "--names", "soft,hard"], tmp)
+    check(p.returncode == 0 and "pair_coeff * * si.sjkr soft hard" in p.stdout, "converts the SI sample")
+    deck = os.path.join(tmp, "in.collide")
+    open(deck, "w").write(DECK.format(plugin=os.path.join(build, "granlubeplugin.so"), table="si.sjkr"))
+    p = subprocess.run([os.path.join(build, "lmp"), "-in", deck, "-log", "none"], cwd=tmp,
+                       capture_output=True, text=True, timeout=300)
+    got = dict(re.findall(r"^(e12|e22) (\S+)$", p.stdout, re.M))
+    check(p.returncode == 0 and len(got) == 2, "LAMMPS loads the table with pair_coeff * * FILE soft hard{}".format(
+        "" if p.returncode == 0 else "\n" + p.stdout[-1500:]))
+    for key, want in (("e12", 0.6), ("e22", 0.5)):
+        if key in got:
+            check(abs(float(got[key]) - want) <= 0.01 * want,
+                  "{}: collision gives e = {} (table {})".format(key, got[key], want))
+
+
+if __name__ == "__main__":
+    sys.exit(main(os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else None))
