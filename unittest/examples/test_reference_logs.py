@@ -25,6 +25,8 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "unittest"))
+from checklist import Checklist  # noqa: E402
 DECKS = os.path.join(ROOT, "examples", "collision")
 TABLE = os.path.join(ROOT, "potentials", "paper_table2.sjkr")
 NUM = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
@@ -101,12 +103,7 @@ def table_restitution():
 
 
 def main(build, mpiexec):
-    failures = []
-
-    def check(cond, what):
-        print(("ok   " if cond else "FAIL ") + what)
-        if not cond:
-            failures.append(what)
+    check = Checklist()
 
     lmp = os.path.join(build, "lmp")
     plugin = os.path.join(build, "granlubeplugin.so")
@@ -166,8 +163,7 @@ def main(build, mpiexec):
         check(abs(e - want) <= 0.01 * want,
               "{}: at dt = 1e-6 measured e = {} within 1% of the table's {}".format(pair, e, want))
 
-    print("{} failure(s)".format(len(failures)))
-    return 1 if failures else 0
+    return check.exit_status()
 
 
 if __name__ == "__main__":

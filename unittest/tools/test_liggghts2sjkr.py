@@ -20,6 +20,8 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "unittest"))
+from checklist import Checklist  # noqa: E402
 TOOL = os.path.join(ROOT, "tools", "liggghts2sjkr")
 
 # three unlike materials; continuations, comments and a variable as users write them
@@ -62,12 +64,7 @@ def table_lines(path):
 
 
 def main(build):
-    failures = []
-
-    def check(cond, what):
-        print(("ok   " if cond else "FAIL ") + what)
-        if not cond:
-            failures.append(what)
+    check = Checklist()
 
     def close(a, b):
         return math.isclose(a, b, rel_tol=1e-11)
@@ -174,8 +171,7 @@ def main(build):
         if build:
             lammps_collision(build, tmp, check)
 
-    print("{} failure(s)".format(len(failures)))
-    return 1 if failures else 0
+    return check.exit_status()
 
 
 # two materials in SI units, mm spheres; the 1-2 and 2-2 pairs collide head on
