@@ -25,6 +25,7 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(ROOT, "unittest"))
 from checklist import Checklist  # noqa: E402
 DECKS = os.path.join(ROOT, "examples", "collision")

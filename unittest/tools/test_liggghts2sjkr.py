@@ -20,6 +20,7 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(ROOT, "unittest"))
 from checklist import Checklist  # noqa: E402
 TOOL = os.path.join(ROOT, "tools", "liggghts2sjkr")
@@ -167,6 +168,13 @@ def main(build):
         check(p.returncode == 0 and all(float(r[6]) == 0.0 for r in table_lines(os.path.join(tmp, "nc.sjkr")))
               and "cohesionEnergyDensity is given but the pair style has no 'cohesion sjkr'" in p.stderr,
               "cohesionEnergyDensity without 'cohesion sjkr' -> C = 0 and a warning")
+
+        # LIGGGHTS' tangential_reduce carries over; a setting without counterpart warns
+        open(path, "w").write(SAMPLE.replace("rolling_friction cdt", "tangential_reduce on limitForce on"))
+        p = run([path, "-o", "tr.sjkr"], tmp)
+        check(p.returncode == 0 and "pair_style hertz/sjkr tangential_reduce yes" in p.stdout.splitlines()
+              and "setting 'limitForce on' is not mapped" in p.stderr,
+              "tangential_reduce on -> pair_style hertz/sjkr tangential_reduce yes; limitForce on warns")
 
         if build:
             lammps_collision(build, tmp, check)
