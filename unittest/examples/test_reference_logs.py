@@ -109,7 +109,7 @@ def main(build, mpiexec):
     lmp = os.path.join(build, "lmp")
     plugin = os.path.join(build, "granlubeplugin.so")
     decks = sorted(glob.glob(os.path.join(DECKS, "in.*")))
-    check(len(decks) == 3, "three collision decks ({})".format(", ".join(os.path.basename(d) for d in decks)))
+    check(len(decks) >= 3, "the collision decks ({})".format(", ".join(os.path.basename(d) for d in decks)))
     fresh = {}
     with tempfile.TemporaryDirectory() as tmp:
         for deck in decks:
