@@ -1,21 +1,26 @@
 #!/usr/bin/python3
-"""Regime scan for the chute (issue: reproduce the study): at one intermediate
-N_r and at N_r = 0, vary what the study leaves loose (cohesion energy density C,
-the Coulomb reference force with cohesion: tangential_reduce) and map where the
-cohesive lubricant speeds the flow up and where it jams it.
+"""Regime scan for the chute: at one intermediate N_r, vary what the study
+leaves loose (the cohesion energy density C, the Coulomb reference force with
+cohesion: tangential_reduce, and the Coulomb semantics: coulomb strict or
+liggghts), against the same N_r without cohesion and against N_r = 0, and
+apply the choice rule of doc/validation.md to the result.
 
-    examples/chute/regime_scan.py [--parallel 2] [--out results/scan]
+    examples/chute/regime_scan.py [--preset validation] [--parallel 2] [--out results/scan]
+    examples/chute/regime_scan.py --coulomb liggghts --C 1e4 2e4 --tangential-reduce no
 
-Each point is a sweep.py run (demo scale unless --preset says otherwise),
-resumable; independent points run side by side on one rank each (in the 5 d_p
-cell two runs on one rank each beat one run on two ranks, doc/benchmarks.md).
-Writes regime_map.csv and regime_map.png into --out and, with --publish, into
-doc/validation/.
+Each point is a sweep.py run in a directory of its own (resumable: run the same
+command again after a kill; SIGINT/SIGTERM stop every point). Writes
+regime_map.csv (one row per point, with standard errors and the lubrication
+margin m) and regime_map.png into --out, and with --publish DIR copies both
+there. The choice rule, fixed before the runs (doc/validation.md): among the
+steady cohesive points, the largest m = (Q - Q_dry) / sqrt(se^2 + se_dry^2),
+Q = Qflux_mix, Q_dry the same N_r and Coulomb semantics without cohesion.
 """
 
 import argparse
 import concurrent.futures as cf
 import csv
+import math
 import os
 import shutil
 import subprocess
@@ -23,106 +28,178 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+import chute_driver as cd  # noqa: E402
 
 
-def point_dir(out, nr, c, tr):
-    return os.path.join(out, "Nr{:g}_C{:g}_tr{}".format(nr, c, tr))
+def point_name(nr, c, tr, coulomb):
+    return "Nr{:g}_C{:g}_tr{}_{}".format(nr, c, tr, coulomb)
 
 
-def run_point(args, nr, c, tr):
-    out = point_dir(args.out, nr, c, tr)
+def run_point(stopper, args, nr, c, tr, coulomb):
+    out = os.path.join(args.out, point_name(nr, c, tr, coulomb))
     cmd = [sys.executable, os.path.join(HERE, "sweep.py"), "--preset", args.preset, "--np", "1",
            "--Nr", repr(nr), "--cohesion", "1" if c > 0 else "0", "--out", out,
-           "--set", "C={:g}".format(c), "--set", "tangential_reduce=" + tr]
+           "--set", "tangential_reduce=" + tr, "--set", "coulomb=" + coulomb] + \
+        (["--set", "C={:g}".format(c)] if c > 0 else [])
     for item in args.set:
         cmd += ["--set", item]
-    with open(os.path.join(args.out, "scan.log"), "a") as log:
-        log.write("# " + " ".join(cmd) + "\n")
-        log.flush()
-        p = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT)
-    if p.returncode != 0:
-        raise RuntimeError("point C={} tangential_reduce={} failed; see {}".format(c, tr, out))
+    log = os.path.join(args.out, point_name(nr, c, tr, coulomb) + ".log")
+    with open(log, "a") as f:
+        f.write("# " + " ".join(cmd) + "\n")
+        f.flush()
+        p = stopper.start(cmd, stdout=f, stderr=subprocess.STDOUT)
+        if p is None:
+            raise cd.Interrupted()
+        rc = p.wait()
+        stopper.done(p)
+    if stopper.stopped:
+        raise cd.Interrupted()
+    if rc != 0:
+        raise cd.RunFailed("point {} failed (exit {}); see {}".format(point_name(nr, c, tr, coulomb), rc, log))
     row = list(csv.DictReader(open(os.path.join(out, "results.csv"))))[0]
-    row.update(C=c, tangential_reduce=tr)
+    row.update(point=point_name(nr, c, tr, coulomb))
     return row
 
 
-def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--preset", default="demo")
-    ap.add_argument("--Nr", type=float, default=25.0, help="the intermediate N_r (default 25 at S = 5)")
-    ap.add_argument("--C", type=float, nargs="+", default=[1e4, 2e4, 4e4, 8e4])
-    ap.add_argument("--tangential-reduce", nargs="+", default=["no", "yes"])
-    ap.add_argument("--parallel", type=int, default=2)
-    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
-    ap.add_argument("--out", default=os.path.join(ROOT, "results", "scan"))
-    ap.add_argument("--publish", action="store_true", help="copy the map into doc/validation/")
-    args = ap.parse_args(argv)
-    os.makedirs(args.out, exist_ok=True)
+def f(r, k):
+    try:
+        return float(r[k])
+    except (KeyError, ValueError):
+        return float("nan")
 
-    # references: no lubricant, and lubricant without cohesion
-    points = [(0.0, 0.0, "no"), (args.Nr, 0.0, "no")]
-    points += [(args.Nr, c, tr) for tr in args.tangential_reduce for c in args.C]
-    rows = []
-    with cf.ThreadPoolExecutor(max_workers=args.parallel) as pool:
-        futures = {pool.submit(run_point, args, nr, c, tr): (nr, c, tr) for nr, c, tr in points}
-        for k, fut in enumerate(cf.as_completed(futures), 1):
-            nr, c, tr = futures[fut]
-            try:
-                row = fut.result()
-            except RuntimeError as err:    # one failed point does not stop the scan
-                print("[{}/{}] {}".format(k, len(points), err), flush=True)
-                continue
-            rows.append(row)
-            print("[{}/{}] N_r {:g} C {:g} tangential_reduce {}: Q_mix {:.4g}, bulk v_x - v_s {:.4g}, "
-                  "v_s {:.4g}, sigma {:.3g}".format(k, len(points), nr, c, tr, float(row["Q_mix"]),
-                                                     float(row["dv_bulk"]), float(row["v_slip"]),
-                                                     float(row["sigma"])), flush=True)
-    rows.sort(key=lambda r: (float(r["Nr"]), r["tangential_reduce"], float(r["C"])))
-    keys = ["Nr", "C", "tangential_reduce", "S", "Q_mix", "Q_bulk", "Q_lube", "Qflux_mix", "h",
-            "v_slip", "dv_bulk", "dv_mix", "phi_mix", "u_mix", "sigma", "n_pp", "n_pl", "Z_p"]
-    csv_path = os.path.join(args.out, "regime_map.csv")
-    with open(csv_path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(keys)
-        for r in rows:
-            w.writerow([r[k] for k in keys])
-    png_path = os.path.join(args.out, "regime_map.png")
-    plot(rows, png_path)
-    print("map: " + csv_path + ", " + png_path)
-    if args.publish:
-        dest = os.path.join(ROOT, "doc", "validation")
-        os.makedirs(dest, exist_ok=True)
-        for p in (csv_path, png_path):
-            shutil.copy(p, dest)
-    return 0
+
+def margins(rows):
+    """m for every cohesive point, from the dry point of its N_r and semantics."""
+    dry = {(f(r, "Nr"), r["coulomb"]): r for r in rows if f(r, "C") == 0}
+    for r in rows:
+        ref = dry.get((f(r, "Nr"), r["coulomb"]))
+        if f(r, "C") > 0 and ref is not None:
+            se = math.hypot(f(r, "Qflux_mix_err"), f(ref, "Qflux_mix_err"))
+            r["Q_over_dry"] = f(r, "Qflux_mix") / f(ref, "Qflux_mix")
+            r["margin"] = (f(r, "Qflux_mix") - f(ref, "Qflux_mix")) / se if se > 0 else float("nan")
+        else:
+            r["Q_over_dry"] = r["margin"] = float("nan")
+
+
+def choose(rows):
+    """The choice rule: the steady cohesive point with the largest margin."""
+    cands = [r for r in rows if f(r, "C") > 0 and r.get("steady") == "yes" and math.isfinite(r["margin"])]
+    return max(cands, key=lambda r: r["margin"]) if cands else None
 
 
 def plot(rows, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
-    dry = [r for r in rows if float(r["C"]) == 0.0]
-    for ax, key, label in ((axes[0], "Qflux_mix", "mixture flux <Q> / d_p^2 sqrt(g d_p)"),
-                           (axes[1], "v_slip", "slip velocity v_s / sqrt(g d_p)")):
-        for tr, style in (("no", "-o"), ("yes", "--s")):
-            pts = sorted((float(r["C"]), float(r[key])) for r in rows
-                         if float(r["C"]) > 0 and r["tangential_reduce"] == tr)
-            if pts:
-                ax.plot([p[0] for p in pts], [p[1] for p in pts], style,
-                        label="cohesive, tangential_reduce " + tr)
-        for r, color in zip(dry, ("k", "gray")):
-            ax.axhline(float(r[key]), color=color, ls=":",
-                       label="N_r = {:g}, no cohesion".format(float(r["Nr"])))
+    plt = cd.plot_setup()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    styles = {("no", "strict"): ("tab:blue", "-o"), ("yes", "strict"): ("tab:orange", "--s"),
+              ("no", "liggghts"): ("tab:green", "-^"), ("yes", "liggghts"): ("tab:red", "--v")}
+    for ax, key, label in ((axes[0], "Qflux_mix", r"mixture flux $\langle Q\rangle\ /\ d_p^2\sqrt{g d_p}$"),
+                           (axes[1], "v_slip", r"bulk slip velocity $v_s\ /\ \sqrt{g d_p}$")):
+        for (tr, coulomb), (colour, style) in styles.items():
+            pts = sorted((f(r, "C"), f(r, key), f(r, key + "_err"), r.get("steady")) for r in rows
+                         if f(r, "C") > 0 and r["tangential_reduce"] == tr and r["coulomb"] == coulomb)
+            if not pts:
+                continue
+            ax.errorbar([p[0] for p in pts], [p[1] for p in pts], yerr=[p[2] if math.isfinite(p[2]) else 0
+                                                                      for p in pts],
+                        fmt=style, color=colour, capsize=3, label="cohesive, tangential_reduce {}, {}".format(
+                            tr, coulomb))
+            bad = [p for p in pts if p[3] != "yes"]
+            ax.plot([p[0] for p in bad], [p[1] for p in bad], "o", ms=11, mfc="none", color="k")
+        for r in rows:
+            if f(r, "C") == 0:
+                ls = ":" if r["coulomb"] == "strict" else "-."
+                colour = "k" if f(r, "Nr") > 0 else "gray"
+                ax.axhline(f(r, key), color=colour, ls=ls, lw=1,
+                           label=r"$N_r$ = {:g}, no cohesion, {}".format(f(r, "Nr"), r["coulomb"]))
         ax.set_xscale("log")
-        ax.set_xlabel("cohesion energy density C (m_p g / d_p^2)")
+        ax.set_xlabel(r"cohesion energy density $C\ /\ m_p g d_p^{-2}$")
         ax.set_ylabel(label)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=6, title="open circle: not steady", title_fontsize=6)
+    s = rows[0]
+    fig.suptitle(r"regime scan, S = {:g}, $N_r$ = {:g}, {} bulk spheres".format(
+        f(s, "S"), max(f(r, "Nr") for r in rows), s.get("nbulk_target", "?")), fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path)
     plt.close(fig)
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 epilog=__doc__.split("\n\n", 1)[1])
+    ap.add_argument("--preset", default="validation", help="sweep.py preset (default %(default)s)")
+    ap.add_argument("--Nr", type=float, default=100.0, help="the intermediate N_r (default %(default)g)")
+    ap.add_argument("--C", type=float, nargs="+", default=[2e4, 4e4, 8e4],
+                    help="cohesion energy densities (default %(default)s)")
+    ap.add_argument("--tangential-reduce", nargs="+", default=["no", "yes"], choices=["no", "yes"],
+                    help="Coulomb reference force (default: both)")
+    ap.add_argument("--coulomb", nargs="+", default=["strict"], choices=["strict", "liggghts"],
+                    help="Coulomb semantics (default strict)")
+    ap.add_argument("--parallel", type=int, default=2, help="points side by side, one core each (default 2)")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="a deck variable for every point (sweep.py --set)")
+    ap.add_argument("--out", default=os.path.join(ROOT, "results", "scan"), help="default results/scan")
+    ap.add_argument("--publish", metavar="DIR", help="copy regime_map.csv and regime_map.png into DIR")
+    args = ap.parse_args(argv)
+    if args.parallel < 1 or not math.isfinite(args.Nr) or args.Nr <= 0 or any(
+            not math.isfinite(c) or c <= 0 for c in args.C):
+        cd.die("regime_scan.py", "--parallel >= 1, --Nr > 0 and every --C > 0 are required")
+    os.makedirs(args.out, exist_ok=True)
+
+    points = []
+    for coulomb in args.coulomb:
+        points += [(0.0, 0.0, "no", coulomb), (args.Nr, 0.0, "no", coulomb)]
+        points += [(args.Nr, c, tr, coulomb) for tr in args.tangential_reduce for c in args.C]
+    stopper = cd.Stopper()
+    stopper.install()
+    rows = []
+    with cf.ThreadPoolExecutor(max_workers=args.parallel) as pool:
+        futures = {pool.submit(run_point, stopper, args, *pt): pt for pt in points}
+        for k, fut in enumerate(cf.as_completed(futures), 1):
+            try:
+                row = fut.result()
+            except cd.Interrupted:
+                continue
+            except cd.RunFailed as err:    # one failed point does not stop the scan
+                print("[{}/{}] {}".format(k, len(points), err), flush=True)
+                continue
+            rows.append(row)
+            print("[{}/{}] {}: Qflux_mix {:.4g} +- {:.2g}, steady {}, v_s {:.3g}, sigma {:.3g}".format(
+                k, len(points), row["point"], f(row, "Qflux_mix"), f(row, "Qflux_mix_err"),
+                row.get("steady"), f(row, "v_slip"), f(row, "sigma")), flush=True)
+    if stopper.stopped:
+        sys.stderr.write("regime_scan.py: stopped; run the same command again to resume\n")
+        return 128 + stopper.signum
+    if not rows:
+        return 1
+    margins(rows)
+    rows.sort(key=lambda r: (r["coulomb"], f(r, "Nr"), r["tangential_reduce"], f(r, "C")))
+    keys = ["point", "S", "Nr", "C", "tangential_reduce", "coulomb", "steady", "Qflux_mix", "Qflux_mix_err",
+            "Q_over_dry", "margin", "Q_mix", "Q_mix_err", "Q_bulk", "Q_bulk_err", "h", "h_err", "v_slip",
+            "v_slip_err", "phi_mix", "phi_mix_err", "u_mix", "sigma", "sigma_err", "n_pp", "n_pl", "n_ll",
+            "Z_p", "mu_cell", "mu_cell_err", "rain_fraction", "flow_blocks"]
+    csv_path = os.path.join(args.out, "regime_map.csv")
+    with open(csv_path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(keys)
+        for r in rows:
+            w.writerow([r.get(k, "") for k in keys])
+    png_path = os.path.join(args.out, "regime_map.png")
+    plot(rows, png_path)
+    print("map: " + csv_path + ", " + png_path)
+    best = choose(rows)
+    if best is None:
+        print("choice rule: no steady cohesive point; nothing to choose")
+    else:
+        print("choice rule: {} (m = {:.2f}{})".format(best["point"], best["margin"],
+                                                       "" if best["margin"] >= 2 else
+                                                       "; below 2: no lubrication regime found"))
+    if args.publish:
+        os.makedirs(args.publish, exist_ok=True)
+        for p in (csv_path, png_path):
+            shutil.copy(p, args.publish)
+    return 0
 
 
 if __name__ == "__main__":

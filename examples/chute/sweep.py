@@ -45,6 +45,7 @@ SWEEPS = {
     "test": dict(Nr=[0, 4], cohesion=[1], np=1),
     "demo": dict(Nr=[25], cohesion=[1], np=2),
     "paper": dict(Nr=[0, 100, 300, 600, 1000], cohesion=[1, 0], np=4),
+    "validation": dict(Nr=[0, 20, 100, 300, 600], Nr_dry=[0, 100, 300, 600], cohesion=[1, 0], np=1),
 }
 # deck variables the driver sets itself, and the option that sets each
 DRIVER_SET = {"Nr": "--Nr/--Nr-dry", "S": "--S", "plugin": "--plugin", "table": "--table",
@@ -142,7 +143,8 @@ def build_config(args):
         if float(values[name]) <= 0:
             raise cd.UsageError("{} must be > 0, got {}".format(name, values[name]))
     nr = args.Nr if args.Nr is not None else sweep["Nr"]
-    nr_dry = args.Nr_dry if args.Nr_dry is not None else nr
+    nr_dry = args.Nr_dry if args.Nr_dry is not None else (
+        sweep["Nr_dry"] if "Nr_dry" in sweep and args.Nr is None else nr)
     for option, lst in (("--Nr", nr), ("--Nr-dry", nr_dry)):
         for x in lst:
             if not math.isfinite(x) or x < 0:
