@@ -82,7 +82,7 @@ def sweep_plots(outdir, results):
             if logy:
                 ax.set_yscale("symlog", linthresh=1.0)
             ax.set_title(title, fontsize=7)
-            ax.legend(title="open circle: not steady", title_fontsize=6)
+            ax.legend(title="ringed: not steady", title_fontsize=6)
             fig.tight_layout()
             path = os.path.join(pdir, "{}_vs_{}.png".format(name, xkey))
             fig.savefig(path)
@@ -91,7 +91,36 @@ def sweep_plots(outdir, results):
     made += profile_plots(plt, outdir, series, title)
     made += steady_plots(plt, outdir, results, title)
     made += histogram_plots(plt, outdir, results, title)
+    made += snapshot_plots(plt, outdir, results)
     return made
+
+
+def snapshot_plots(plt, outdir, results):
+    """Each run's end-of-production side views (by species; by v_x) with a
+    caption: S, N_r, C, Coulomb settings and the production time."""
+    rows = [r for r in sorted(results, key=lambda r: (-r["cohesion"], r["Nr"]))
+            if os.path.exists(os.path.join(outdir, r["run"], "snapshot.png"))]
+    rows = list({r["run"]: r for r in rows}.values())
+    if not rows:
+        return []
+    fig, axes = plt.subplots(len(rows), 2, figsize=(8, 3.1 * len(rows)), squeeze=False)
+    for ax_row, r in zip(axes, rows):
+        t = r.get("snapevery", 0) * r.get("dt", 0) * r.get("blocks", 0)
+        for ax, name, what in zip(ax_row, ("snapshot.png", "snapshot_vx.png"),
+                                  ("bulk blue, lubricant yellow, base gray", "v_x: blue slow, red fast")):
+            path = os.path.join(outdir, r["run"], name)
+            ax.axis("off")
+            if os.path.exists(path):
+                ax.imshow(plt.imread(path))
+            coh = "no lubricant" if r["Nr"] == 0 else "C = {:g}".format(r["C"] if r["cohesion"] else 0)
+            ax.set_title("S = {:g}, $N_r$ = {:g}, {}, tangential_reduce {}, {}\n"
+                         "end of {:.3g} time units of production; {}".format(
+                             r["S"], r["Nr"], coh, r["tangential_reduce"], r["coulomb"], t, what), fontsize=7)
+    fig.tight_layout()
+    path = os.path.join(outdir, "plots", "snapshots.png")
+    fig.savefig(path)
+    plt.close(fig)
+    return [path]
 
 
 def read_csv(path):

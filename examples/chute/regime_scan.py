@@ -41,7 +41,8 @@ def run_point(stopper, args, nr, c, tr, coulomb):
     cmd = [sys.executable, os.path.join(HERE, "sweep.py"), "--preset", args.preset, "--np", "1",
            "--Nr", repr(nr), "--cohesion", "1" if c > 0 else "0", "--out", out,
            "--set", "tangential_reduce=" + tr, "--set", "coulomb=" + coulomb] + \
-        (["--set", "C={:g}".format(c)] if c > 0 else []) + (["--plugin", args.plugin] if args.plugin else [])
+        (["--set", "C={:g}".format(c)] if c > 0 else []) + (["--plugin", args.plugin] if args.plugin else []) + \
+        (["--lmp", args.lmp] if args.lmp else []) + (["--table", args.table] if args.table else [])
     for item in args.set:
         cmd += ["--set", item]
     log = os.path.join(args.out, point_name(nr, c, tr, coulomb) + ".log")
@@ -140,6 +141,8 @@ def main(argv):
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="a deck variable for every point (sweep.py --set)")
     ap.add_argument("--plugin", help="granlube plugin for every point (default: sweep.py's, build/granlubeplugin.so)")
+    ap.add_argument("--lmp", help="LAMMPS executable (default: sweep.py's, build/lmp)")
+    ap.add_argument("--table", help="table file (default: sweep.py's, potentials/paper_table2.sjkr)")
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "scan"), help="default results/scan")
     ap.add_argument("--publish", metavar="DIR", help="copy regime_map.csv and regime_map.png into DIR")
     args = ap.parse_args(argv)

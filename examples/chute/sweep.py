@@ -43,7 +43,7 @@ import plots  # noqa: E402
 # What the driver sweeps per preset; the decks' values are in preset.<name>.
 SWEEPS = {
     "test": dict(Nr=[0, 4], cohesion=[1], np=1),
-    "demo": dict(Nr=[25], cohesion=[1], np=2),
+    "demo": dict(Nr=[0, 25], Nr_dry=[25], cohesion=[1, 0], np=1),
     "paper": dict(Nr=[0, 100, 300, 600, 1000], cohesion=[1, 0], np=4),
     "validation": dict(Nr=[0, 20, 100, 300, 600], Nr_dry=[0, 100, 300, 600], cohesion=[1, 0], np=1),
 }
@@ -306,6 +306,35 @@ def estimate_cost(cfg, throughput):
     return rows
 
 
+def ratio(a, sa, b, sb):
+    r = a / b
+    return r, abs(r) * math.hypot(sa / a if a else 0.0, sb / b if b else 0.0)
+
+
+def summary(results):
+    """A few lines a newcomer reads: each run's flux against N_r = 0 and
+    against the same N_r without cohesion, its coverage and its steady state."""
+    def q(r):
+        return r["Qflux_mix"], r.get("Qflux_mix_err", float("nan"))
+    zero = next((r for r in results if r["Nr"] == 0), None)
+    dry = {r["Nr"]: r for r in results if not r["cohesion"] and r["Nr"] > 0}
+    lines = []
+    for r in sorted(results, key=lambda r: (r["Nr"], -r["cohesion"])):
+        label = "N_r = {:g}{}".format(r["Nr"], "" if r["Nr"] == 0 else
+                                       ", cohesion C = {:g}".format(r["C"]) if r["cohesion"] else ", no cohesion")
+        line = "  {:36s} flow rate {:.3g} +- {:.2g}".format(label, *q(r))
+        if zero is not None and r is not zero:
+            line += ", {:.2f} +- {:.2f} x N_r = 0".format(*ratio(*q(r), *q(zero)))
+        if r["cohesion"] and r["Nr"] in dry:
+            line += ", {:.2f} +- {:.2f} x without cohesion".format(*ratio(*q(r), *q(dry[r["Nr"]])))
+        if r["Nr"] > 0:
+            line += "; coverage {:.2f}".format(r["sigma"])
+        if r.get("steady") != "yes":
+            line += "  [not steady: {}]".format(r.get("steady"))
+        lines.append(line)
+    return "flow rate = Qflux_mix, d_p^2 sqrt(g d_p), +- one standard error:\n" + "\n".join(lines)
+
+
 def write_outputs(outdir, results, shared_zero, args):
     csv_path = os.path.join(outdir, "results.csv")
     keys = []
@@ -320,6 +349,7 @@ def write_outputs(outdir, results, shared_zero, args):
     with open(md_path, "w") as f:
         f.write(aggregate.table(results))
     print("results: " + csv_path + ", " + md_path, flush=True)
+    print(summary(results), flush=True)
     series = list(results)
     if shared_zero:
         series += [dict(r, cohesion=0, C=0.0) for r in results if r["Nr"] == 0 and r["cohesion"] == 1]
