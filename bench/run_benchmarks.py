@@ -30,6 +30,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 CHUTE = os.path.join(ROOT, "examples", "chute")
+sys.path.insert(0, CHUTE)
+import chute_driver as cd  # noqa: E402
 # N_r -> bulk spheres: N_r = 20 and 100 are the study's cell (200 bulk spheres
 # on a 5 x 5 d_p base: 4,225 and 20,225 atoms); N_r = 300 uses 50 bulk spheres
 # (15,075 atoms) to keep its preparation short
@@ -39,17 +41,17 @@ SKINS = [0.1, 0.05, 0.03]
 SECTIONS = ["styles", "skin", "parallel", "kernel"]
 
 
+LAUNCHER = [cd.DEFAULT_LAUNCHER]
+
+
 def env():
-    e = dict(os.environ)
+    e = cd.lammps_env()
     e["OMP_NUM_THREADS"] = "1"
-    if os.geteuid() == 0:
-        e["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
-        e["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
     return e
 
 
 def lammps(args, lmp, np_=1, cwd=HERE):
-    cmd = (["mpirun", "-np", str(np_), "--oversubscribe"] if np_ > 1 else []) + [lmp] + args
+    cmd = cd.launcher_prefix(LAUNCHER[0], np_) + [lmp] + args
     p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=env())
     if p.returncode != 0:
         sys.stderr.write(p.stdout[-4000:] + p.stderr[-2000:])
@@ -70,7 +72,7 @@ def prepare(nr, lmp, plugin):
                 "-var", "deckdir", CHUTE, "-var", "out", work, "-var", "Nr", str(nr),
                 "-var", "S", "10", "-var", "nbulk", str(CONFIGS[nr]),
                 "-var", "table", os.path.join(ROOT, "potentials", "paper_table2.sjkr"),
-                "-var", "g_prep", "10", "-var", "settle_max", "2", "-var", "settle_block", "0.5",
+                "-var", "g_prep", "10", "-var", "dt", "1e-5", "-var", "settle_max", "2", "-var", "settle_block", "0.5",
                 "-var", "settle_tol", "1e-4", "-log", os.path.join(work, "log.lammps")], lmp)
     # then flow for 0.2 time units so the configuration is a flowing one
     lammps(bench_args(os.path.join(work, "prepared.restart"), "sjkr", plugin, mode="dynamic",
@@ -131,16 +133,27 @@ def median_of(runs, key):
 
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--steps", type=int, default=2000)
-    ap.add_argument("--configs", type=int, nargs="+", default=sorted(CONFIGS))
-    ap.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
-    ap.add_argument("--plugin", default=os.path.join(ROOT, "build", "granlubeplugin.so"))
+    ap.add_argument("--repeats", type=int, default=3, help="repeats per case, alternating (default %(default)s)")
+    ap.add_argument("--steps", type=int, default=2000, help="steps per measured run (default %(default)s)")
+    ap.add_argument("--configs", type=int, nargs="+", default=sorted(CONFIGS), choices=sorted(CONFIGS),
+                    help="N_r of the stored configurations (default: all)")
+    ap.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"), help="LAMMPS (default build/lmp)")
+    ap.add_argument("--plugin", default=os.path.join(ROOT, "build", "granlubeplugin.so"),
+                    help="granlube plugin (default build/granlubeplugin.so)")
+    ap.add_argument("--launcher", default=cd.DEFAULT_LAUNCHER,
+                    help="MPI launcher for the 2-rank cases, {np} is replaced (default '%(default)s')")
     ap.add_argument("--out", help="the Markdown table (default bench/results/benchmarks.md)")
     ap.add_argument("--sections", nargs="+", choices=SECTIONS, default=SECTIONS,
                     help="what to run: the contenders and neighbor bin/multi per configuration, "
                          "the skin scan, 1 against 2 ranks and threads, the kernel micro-benchmark")
     a = ap.parse_args(argv)
+    if a.repeats < 1 or a.steps < 1:
+        cd.die("run_benchmarks.py", "--repeats and --steps must be >= 1")
+    try:
+        cd.launcher_prefix(a.launcher, 2)
+    except cd.UsageError as e:
+        cd.die("run_benchmarks.py", str(e))
+    LAUNCHER[0] = a.launcher
     for nr in a.configs:
         if nr not in CONFIGS:
             raise SystemExit("run_benchmarks: no configuration for N_r = {} (have {})".format(
