@@ -62,6 +62,7 @@ add_library(granlubeplugin MODULE
   src/pair_hertz_sjkr.cpp
   src/compute_coverage_atom.cpp
   src/compute_contact_types.cpp
+  src/compute_contact_types_atom.cpp
   src/fix_neigh_history_hertz_sjkr.cpp)
 target_include_directories(granlubeplugin PRIVATE src ${LAMMPS_SOURCE_DIR})
 target_link_libraries(granlubeplugin PRIVATE MPI::MPI_C)

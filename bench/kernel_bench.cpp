@@ -63,7 +63,7 @@ void run(benchmark::State &state, bool in_contact, double cohesion)
       in.ri = p.ri;
       in.rj = p.rj;
       in.meff = p.meff;
-      hertz_sjkr_contact(c, in, p.history, 1e-5, true, false, out);
+      hertz_sjkr_contact(c, in, p.history, 1e-5, true, false, true, out);
       sink += out.f[0];
     }
     benchmark::DoNotOptimize(sink);

@@ -13,7 +13,8 @@
 #include "neighbor.h"
 #include "update.h"
 
-#include "contact_hertz_sjkr.h"
+#include "compute_contact_range.h"
+#include "contact_geometry.h"
 
 #include <cstring>
 
@@ -21,16 +22,16 @@ using namespace LAMMPS_NS;
 namespace gc = granlube::contact;
 
 /* ----------------------------------------------------------------------
-   compute ID group-ID contact/types
+   compute ID group-ID contact/types (contact/types/atom: see its file)
 ------------------------------------------------------------------------- */
 
 ComputeContactTypes::ComputeContactTypes(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), counts(nullptr), local_matrix(nullptr), matrix(nullptr),
     list(nullptr)
 {
-  if (narg > 3) error->all(FLERR, "Unknown compute contact/types keyword: {}", arg[3]);
+  if (narg > 3) error->all(FLERR, "Unknown compute {} keyword: {}", style, arg[3]);
   if (!atom->radius_flag)
-    error->all(FLERR, "Compute contact/types requires atom style sphere (atom attribute radius)");
+    error->all(FLERR, "Compute {} requires atom style sphere (atom attribute radius)", style);
 
   ntypes = atom->ntypes;
   scalar_flag = 1;
@@ -39,9 +40,6 @@ ComputeContactTypes::ComputeContactTypes(LAMMPS *lmp, int narg, char **arg) :
   size_array_rows = ntypes;
   size_array_cols = ntypes;
   extarray = 1;
-  peratom_flag = 1;
-  size_peratom_cols = ntypes + 1;
-  comm_reverse = ntypes + 1;
 
   local_matrix = new double[ntypes * ntypes];
   memory->create(matrix, ntypes, ntypes, "contact/types:matrix");
@@ -60,9 +58,9 @@ ComputeContactTypes::~ComputeContactTypes()
 void ComputeContactTypes::init()
 {
   if (force->pair == nullptr)
-    error->all(FLERR, "Compute contact/types requires a pair style to size its neighbor list");
+    error->all(FLERR, "Compute {} requires a pair style to size its neighbor list", style);
   if (atom->ntypes != ntypes)
-    error->all(FLERR, "Compute contact/types: number of atom types changed since it was defined");
+    error->all(FLERR, "Compute {}: number of atom types changed since it was defined", style);
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);
 }
 
@@ -87,6 +85,7 @@ void ComputeContactTypes::tally(bool peratom)
     array_atom = counts;
   }
 
+  granlube_detail::check_contact_range(lmp, style);
   neighbor->build_one(list);
 
   double **x = atom->x;
@@ -143,7 +142,8 @@ void ComputeContactTypes::tally(bool peratom)
 double ComputeContactTypes::compute_scalar()
 {
   invoked_scalar = update->ntimestep;
-  compute_array();
+  // the total is a sum over the array: count once per step
+  if (invoked_array != update->ntimestep) compute_array();
   scalar = 0.0;
   for (int i = 0; i < ntypes; i++)
     for (int j = i; j < ntypes; j++) scalar += matrix[i][j];

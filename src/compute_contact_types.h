@@ -1,7 +1,9 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   granlube: compute contact/types, a LAMMPS plugin style.
-   Contacts per type pair (global), their total, and per-atom typed
-   coordination numbers, in one pass over a neighbor list.
+   granlube: compute contact/types and contact/types/atom, LAMMPS plugin
+   styles. Contacts per type pair (global array) and their total (scalar);
+   the /atom style gives per-atom typed coordination numbers instead. Two
+   styles, because LAMMPS sizes a wildcard c_ID[*] by the global array when a
+   compute has both, and a dump would lose per-atom columns.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_COMPUTE_CONTACT_TYPES_H
@@ -24,7 +26,7 @@ class ComputeContactTypes : public Compute {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
- private:
+ protected:
   int ntypes;
   int nmax;
   double **counts;        // per-atom: contacts with each type, then total

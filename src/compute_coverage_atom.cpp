@@ -14,7 +14,8 @@
 #include "neighbor.h"
 #include "update.h"
 
-#include "contact_hertz_sjkr.h"
+#include "compute_contact_range.h"
+#include "contact_geometry.h"
 
 #include <cmath>
 #include <cstring>
@@ -91,6 +92,15 @@ void ComputeCoverageAtom::compute_peratom()
     vector_atom = coverage;
   }
 
+  granlube_detail::check_contact_range(lmp, "coverage/atom");
+  // a sphere without surface has no covered fraction (1/R^2 would be inf)
+  tagint point = MAXTAGINT, point_all;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && !(atom->radius[i] > 0.0)) point = MIN(point, atom->tag[i]);
+  MPI_Allreduce(&point, &point_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (point_all != MAXTAGINT)
+    error->all(FLERR, "Compute coverage/atom: atom {} in group {} has diameter 0: its coverage "
+               "is undefined", point_all, group->names[igroup]);
   neighbor->build_one(list);
 
   double **x = atom->x;

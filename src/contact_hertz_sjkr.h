@@ -6,6 +6,8 @@
 #ifndef GRANLUBE_CONTACT_HERTZ_SJKR_H
 #define GRANLUBE_CONTACT_HERTZ_SJKR_H
 
+#include "contact_geometry.h"
+
 #include <cmath>
 
 // the per-contact kernel is large for the inliner's taste; inlining it into the
@@ -19,10 +21,8 @@
 namespace granlube {
 namespace contact {
 
-constexpr double pi = 3.14159265358979323846;
 // 2*sqrt(5/6): prefactor of the Hertz restitution damping (Tsuji et al. 1992)
 constexpr double two_sqrt_five_sixths = 1.8257418583505538;
-constexpr double sqrt_three_halves = 1.2247448713915890;
 
 /* ---------- material and pair constants ---------- */
 
@@ -33,8 +33,21 @@ inline double restitution_beta(double e)
   return l / std::sqrt(l * l + pi * pi);
 }
 
-// Hertz stiffnesses from Young's modulus and Poisson ratio of like materials:
-// kn = 4/3 Y*, kt = 8 G*, Y* = Y/(2(1-nu^2)), G* = Y/(4(2-nu)(1+nu))
+// Hertz stiffnesses from Young's moduli and Poisson ratios of two materials,
+// combined as LIGGGHTS does: kn = 4/3 Y*, kt = 8 G* with
+//   1/Y* = (1-nu_i^2)/Y_i + (1-nu_j^2)/Y_j,
+//   1/G* = 2(2-nu_i)(1+nu_i)/Y_i + 2(2-nu_j)(1+nu_j)/Y_j.
+inline double kn_from_materials(double yi, double nui, double yj, double nuj)
+{
+  return 4.0 / 3.0 / ((1.0 - nui * nui) / yi + (1.0 - nuj * nuj) / yj);
+}
+
+inline double kt_from_materials(double yi, double nui, double yj, double nuj)
+{
+  return 8.0 / (2.0 * (2.0 - nui) * (1.0 + nui) / yi + 2.0 * (2.0 - nuj) * (1.0 + nuj) / yj);
+}
+
+// like materials: Y* = Y/(2(1-nu^2)), G* = Y/(4(2-nu)(1+nu))
 inline double kn_from_material(double youngs, double poisson)
 {
   return 4.0 / 3.0 * youngs / (2.0 * (1.0 - poisson * poisson));
@@ -50,7 +63,6 @@ inline double kt_from_material(double youngs, double poisson)
 struct PairConstants {
   double kn = 0.0;          // normal stiffness: F = kn*a*delta
   double kt = 0.0;          // tangential stiffness: F = -kt*a*xi
-  double e = 1.0;           // normal restitution
   double mu = 0.0;          // sliding friction
   double cohesion = 0.0;    // SJKR cohesion energy density C
   double damp_n = 0.0;      // gamma_n = damp_n*sqrt(a*m*)
@@ -63,7 +75,6 @@ inline PairConstants make_pair_constants(double kn, double kt, double e, double 
   PairConstants c;
   c.kn = kn;
   c.kt = kt;
-  c.e = e;
   c.mu = mu;
   c.cohesion = cohesion;
   const double abs_beta = std::fabs(restitution_beta(e));
@@ -71,52 +82,6 @@ inline PairConstants make_pair_constants(double kn, double kt, double e, double 
   c.damp_n = two_sqrt_five_sixths * abs_beta * std::sqrt(1.5 * kn);
   c.damp_t = two_sqrt_five_sixths * abs_beta * std::sqrt(kt);
   return c;
-}
-
-/* ---------- geometry ---------- */
-
-// The contact test shared by the pair style and the computes: r < R_i + R_j.
-// Returns the squared centre distance in rsq.
-inline bool touching(const double *xi, const double *xj, double ri, double rj, double &rsq)
-{
-  const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
-  rsq = dx * dx + dy * dy + dz * dz;
-  const double radsum = ri + rj;
-  return rsq < radsum * radsum;
-}
-
-inline double effective_radius(double ri, double rj) { return ri * rj / (ri + rj); }
-
-inline double effective_mass(double mi, double mj) { return mi * mj / (mi + mj); }
-
-// Area of the lens where two spheres of radii ri, rj overlap at centre distance r
-// (the circle of intersection): (pi/4)((ri+rj)^2 - r^2)(r^2 - (ri-rj)^2)/r^2.
-// Zero when the spheres do not touch or one lies wholly inside the other.
-// The same from the squared distance and its inverse (the pair loop has both).
-inline double lens_area_rsq(double ri, double rj, double rsq, double inv_rsq)
-{
-  const double sum = ri + rj;
-  const double diff = ri - rj;
-  if (rsq >= sum * sum || rsq <= diff * diff) return 0.0;
-  return 0.25 * pi * (sum * sum - rsq) * (rsq - diff * diff) * inv_rsq;
-}
-
-inline double lens_area(double ri, double rj, double r)
-{
-  return lens_area_rsq(ri, rj, r * r, 1.0 / (r * r));
-}
-
-// Fraction of the surface of sphere i covered by the projected circle of j
-inline double coverage_projected(double ri, double rj) { return rj * rj / (4.0 * ri * ri); }
-
-// Fraction of the surface of sphere i inside sphere j (spherical cap of i cut by
-// the plane of intersection): h/(2 ri), h = ri - (r^2 + ri^2 - rj^2)/(2r).
-inline double coverage_cap(double ri, double rj, double r)
-{
-  if (r >= ri + rj) return 0.0;
-  if (r <= std::fabs(ri - rj)) return (rj > ri) ? 1.0 : 0.0;
-  const double h = ri - (r * r + ri * ri - rj * rj) / (2.0 * r);
-  return h / (2.0 * ri);
 }
 
 // Hertz contact time 2.87 (m*^2/(R* Y*^2 v))^(1/5), Y* = 3/4 kn
@@ -152,13 +117,16 @@ struct ContactOutput {
 };
 
 // Computes one contact with positive overlap (rsq < (ri+rj)^2 is the caller's
-// test). history[3] is the tangential displacement xi, advanced by v_t*dt and
-// projected onto the tangent plane when update_history is true.
+// test; rsq > 0). history[3] is the tangential displacement xi, advanced by
+// v_t*dt and projected onto the tangent plane when update_history is true.
+// tangential_reduce: the Coulomb limit uses the net normal force (cohesion
+// included). strict_coulomb: the damped stick force is capped at the Coulomb
+// limit too; without it the limit tests the elastic part only (LIGGGHTS 3.x).
 // The result is exactly antisymmetric under swapping i and j (dx, vr and history
 // negated), so newton on and off agree to round-off.
 GRANLUBE_HOT_INLINE void hertz_sjkr_contact(const PairConstants &c, const ContactInput &in, double *history,
                                double dt, bool update_history, bool tangential_reduce,
-                               ContactOutput &out)
+                               bool strict_coulomb, ContactOutput &out)
 {
   const double r = std::sqrt(in.rsq);
   const double rinv = 1.0 / r;
@@ -220,10 +188,10 @@ GRANLUBE_HOT_INLINE void hertz_sjkr_contact(const PairConstants &c, const Contac
     ft[0] -= gamma_t * vt[0];
     ft[1] -= gamma_t * vt[1];
     ft[2] -= gamma_t * vt[2];
-    // LIGGGHTS lets elastic + damping exceed the Coulomb limit while sticking;
+    // strict: elastic + damping may exceed the Coulomb limit while sticking;
     // cap the total so that |F_t| <= mu |F_n| always holds (history unchanged)
     const double ft_sq = ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2];
-    if (ft_sq > ft_max * ft_max) {
+    if (strict_coulomb && ft_sq > ft_max * ft_max) {
       const double ratio = ft_max / std::sqrt(ft_sq);
       ft[0] *= ratio;
       ft[1] *= ratio;

@@ -3,19 +3,32 @@
 #include "fix_neigh_history_hertz_sjkr.h"
 
 #include "comm.h"
-#include "update.h"
 
 using namespace LAMMPS_NS;
 
+// before any run the per-atom arrays are all there is (empty, or read_restart's)
 FixNeighHistoryHertzSJKR::FixNeighHistoryHertzSJKR(LAMMPS *lmp, int narg, char **arg) :
-    FixNeighHistory(lmp, narg, arg)
+    FixNeighHistory(lmp, narg, arg), history_in_atoms(true)
 {
+}
+
+// also reached through setup_post_neighbor() and min_post_neighbor()
+void FixNeighHistoryHertzSJKR::post_neighbor()
+{
+  FixNeighHistory::post_neighbor();
+  history_in_atoms = false;
+}
+
+void FixNeighHistoryHertzSJKR::post_run()
+{
+  FixNeighHistory::post_run();
+  history_in_atoms = true;
 }
 
 void FixNeighHistoryHertzSJKR::write_restart(FILE *fp)
 {
-  // during a run (periodic restart output) the neighbor list is current
-  if (update->whichflag != 0) pre_exchange();
+  // the restart command at the end of a step: the list is current and matches the atoms
+  if (!history_in_atoms) pre_exchange();
   if (comm->me == 0) {
     int size = 0;
     fwrite(&size, sizeof(int), 1, fp);

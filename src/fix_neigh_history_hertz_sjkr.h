@@ -2,12 +2,17 @@
    granlube: internal fix NEIGH_HISTORY/HERTZ_SJKR, the contact-history store
    of pair hertz/sjkr (created by the pair style, not by users).
 
-   Stock FixNeighHistory::write_restart() re-copies history from the neighbor
-   list, but the write_restart command has just migrated atoms and rebuilt
-   ghosts, so that list no longer matches the atoms: under MPI part of the
-   history lands on wrong partners or is lost. Between runs the per-atom copy
-   made by post_run() is current and travelled with the atoms, so it is
-   written as is.
+   Stock FixNeighHistory::write_restart() always re-copies history from the
+   neighbor list into the per-atom arrays. That is right for restart files
+   written by the restart command at the end of a step, but wrong for the
+   write_restart command: it has just migrated atoms and rebuilt ghosts, so
+   the list no longer matches the atoms (lammps/lammps#3022 and the note in
+   write_restart.cpp). The stock guard "during a run" does not tell the two
+   apart under run N every M "write_restart ...", whose commands execute
+   while update->whichflag is still set. This fix tracks where the current
+   history is instead: post_run() (end of every run and of every run-every
+   chunk) leaves it in the per-atom arrays, which travel with migrating
+   atoms; a new neighbor list (post_neighbor) makes the list the current copy.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_NEIGH_HISTORY_HERTZ_SJKR_H
@@ -20,7 +25,12 @@ namespace LAMMPS_NS {
 class FixNeighHistoryHertzSJKR : public FixNeighHistory {
  public:
   FixNeighHistoryHertzSJKR(class LAMMPS *, int, char **);
+  void post_neighbor() override;
+  void post_run() override;
   void write_restart(FILE *) override;
+
+ private:
+  bool history_in_atoms;    // per-atom arrays hold the current history
 };
 
 }    // namespace LAMMPS_NS

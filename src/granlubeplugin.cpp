@@ -5,6 +5,7 @@
 #include "version.h"
 
 #include "compute_contact_types.h"
+#include "compute_contact_types_atom.h"
 #include "compute_coverage_atom.h"
 #include "fix_neigh_history_hertz_sjkr.h"
 #include "pair_hertz_sjkr.h"
@@ -34,6 +35,11 @@ static Compute *coverage_atom_creator(LAMMPS *lmp, int narg, char **arg)
 static Compute *contact_types_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new ComputeContactTypes(lmp, narg, arg);
+}
+
+static Compute *contact_types_atom_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new ComputeContactTypesAtom(lmp, narg, arg);
 }
 
 static Fix *history_creator(LAMMPS *lmp, int narg, char **arg)
@@ -69,8 +75,13 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   (*register_plugin)(&plugin, lmp);
 
   plugin.name = "contact/types";
-  plugin.info = "granlube: contact counts per type pair and per-atom typed coordination";
+  plugin.info = "granlube: contact counts per type pair and their total";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &contact_types_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "contact/types/atom";
+  plugin.info = "granlube: per-atom contact counts by partner type and coordination number";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &contact_types_atom_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";

@@ -13,7 +13,6 @@
 #include "comm.h"
 #include "error.h"
 #include "fix.h"
-#include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
@@ -26,13 +25,123 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <map>
 #include <vector>
 
 using namespace LAMMPS_NS;
 namespace gc = granlube::contact;
 
-static constexpr int NCOEFF = 5;    // kn kt e mu cohesion
-static const char *const HISTORY_ID = "NEIGH_HISTORY_HERTZ_SJKR";
+namespace {
+
+constexpr int NCOEFF = 5;
+enum Coefficient { KN, KT, E, MU, C };    // order of the values of one type pair
+const char *const HISTORY_ID = "NEIGH_HISTORY_HERTZ_SJKR";
+
+// a finite decimal number: utils::is_double() refuses nan, inf and hex, and
+// std::stod() refuses what overflows
+bool parse_finite(const std::string &word, double &value)
+{
+  if (!utils::is_double(word)) return false;
+  try {
+    value = std::stod(word);
+  } catch (std::exception &) {
+    return false;
+  }
+  return std::isfinite(value);
+}
+
+// keywords of a pair_coeff line and of a keyword line of a table file
+const char *const PAIR_KEYWORDS[] = {"kn", "kt", "E_mod", "nu", "e", "mu", "cohesion"};
+
+bool is_pair_keyword(const std::string &word)
+{
+  for (const char *key : PAIR_KEYWORDS)
+    if (word == key) return true;
+  return false;
+}
+
+std::string check_material(double youngs, double poisson)
+{
+  if (youngs <= 0.0) return fmt::format("E_mod must be > 0, got {}", youngs);
+  if (poisson <= -1.0 || poisson > 0.5) return fmt::format("nu must be in (-1,0.5], got {}", poisson);
+  return "";
+}
+
+// keyword/value pairs in any order, each at most once
+struct PairKeywords {
+  enum Key { KN, KT, EMOD, NU, E, MU, COHESION, NKEYS };
+  enum Stiffness { STIFFNESS, MATERIAL, SPECIES } stiffness = SPECIES;
+  bool has[NKEYS] = {};
+  double value[NKEYS] = {};
+
+  // kn kt e mu C; a like material gives kn and kt
+  void coefficients(double *v) const
+  {
+    if (stiffness == MATERIAL) {
+      v[Coefficient::KN] = gc::kn_from_material(value[EMOD], value[NU]);
+      v[Coefficient::KT] = gc::kt_from_material(value[EMOD], value[NU]);
+    } else {
+      v[Coefficient::KN] = value[KN];
+      v[Coefficient::KT] = value[KT];
+    }
+    v[Coefficient::E] = value[E];
+    v[Coefficient::MU] = value[MU];
+    v[Coefficient::C] = has[COHESION] ? value[COHESION] : 0.0;
+  }
+};
+
+// "" or what is wrong, naming the keyword and the value
+std::string parse_pair_keywords(const std::vector<std::string> &words, PairKeywords &keys)
+{
+  for (size_t k = 0; k < words.size(); k += 2) {
+    int key = -1;
+    for (int m = 0; m < PairKeywords::NKEYS; m++)
+      if (words[k] == PAIR_KEYWORDS[m]) key = m;
+    if (key < 0) return fmt::format("unknown keyword {}", words[k]);
+    if (keys.has[key]) return fmt::format("keyword {} given twice", words[k]);
+    if (k + 1 >= words.size()) return fmt::format("keyword {} has no value", words[k]);
+    if (!parse_finite(words[k + 1], keys.value[key]))
+      return fmt::format("{} needs a finite number, got {}", words[k], words[k + 1]);
+    keys.has[key] = true;
+  }
+  using K = PairKeywords;
+  const bool spring = keys.has[K::KN] || keys.has[K::KT];
+  const bool material = keys.has[K::EMOD] || keys.has[K::NU];
+  if (spring && material) return "use either kn/kt or E_mod/nu, not both";
+  if (spring) {
+    if (!keys.has[K::KN]) return "keyword kn is required with kt";
+    if (!keys.has[K::KT]) return "keyword kt is required with kn";
+    keys.stiffness = K::STIFFNESS;
+  } else if (material) {
+    if (!keys.has[K::EMOD]) return "keyword E_mod is required with nu";
+    if (!keys.has[K::NU]) return "keyword nu is required with E_mod";
+    const std::string bad = check_material(keys.value[K::EMOD], keys.value[K::NU]);
+    if (!bad.empty()) return bad;
+    keys.stiffness = K::MATERIAL;
+  }
+  if (!keys.has[K::E]) return "keyword e is required";
+  if (!keys.has[K::MU]) return "keyword mu is required";
+  return "";
+}
+
+// a species pair in either order
+std::pair<std::string, std::string> species_pair(const std::string &a, const std::string &b)
+{
+  return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+}
+
+std::string check_coefficients(const double *v)
+{
+  if (!(v[KN] >= 0.0)) return fmt::format("kn must be >= 0, got {}", v[KN]);
+  if (!(v[KT] >= 0.0)) return fmt::format("kt must be >= 0, got {}", v[KT]);
+  if (!(v[E] > 0.0 && v[E] <= 1.0)) return fmt::format("e must be in (0,1], got {}", v[E]);
+  if (!(v[MU] >= 0.0)) return fmt::format("mu must be >= 0, got {}", v[MU]);
+  if (!(v[C] >= 0.0)) return fmt::format("cohesion must be >= 0, got {}", v[C]);
+  return "";
+}
+
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
@@ -46,16 +155,17 @@ PairHertzSJKR::PairHertzSJKR(LAMMPS *lmp) : Pair(lmp)
   writedata = 1;
   nondefault_history_transfer = 0;    // tangential displacement is antisymmetric
 
-  // ft(3) |ft| vn(3) vt(3) f_coh delta
-  single_extra = 12;
+  // pair granular's layout: ft(3) |ft| rolling torque(3) |.| twist dx(3);
+  // then f_coh delta vt(3) vn
+  single_extra = 18;
   svector = new double[single_extra];
 
   tangential_reduce = 0;
+  coulomb_strict = 1;
   dt_check_fraction = 0.2;
   vmax = 1.0;
 
   kn = kt = restitution = mu = cohesion = nullptr;
-  coeff_set = nullptr;
   constants = nullptr;
   atom_ntypes = 0;
   onerad_dynamic = onerad_frozen = maxrad_dynamic = maxrad_frozen = nullptr;
@@ -77,8 +187,7 @@ PairHertzSJKR::PairHertzSJKR(LAMMPS *lmp) : Pair(lmp)
 
   // placeholder that keeps the history fix at the position of the pair style
   fix_history = nullptr;
-  fix_dummy =
-      dynamic_cast<FixDummy *>(modify->add_fix(history_id + "_DUMMY all DUMMY"));
+  modify->add_fix(history_id + "_DUMMY all DUMMY");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -88,10 +197,9 @@ PairHertzSJKR::~PairHertzSJKR()
   if (copymode) return;
   delete[] svector;
 
-  if (!fix_history)
-    modify->delete_fix(history_id + "_DUMMY");
-  else
-    modify->delete_fix(history_id);
+  // the fix may be gone already (unfix, clear): delete_fix() would error here
+  for (const auto &id : {history_id, history_id + "_DUMMY"})
+    if (modify->find_fix(id) >= 0) modify->delete_fix(id);
 
   if (allocated) {
     memory->destroy(setflag);
@@ -101,7 +209,6 @@ PairHertzSJKR::~PairHertzSJKR()
     memory->destroy(restitution);
     memory->destroy(mu);
     memory->destroy(cohesion);
-    memory->destroy(coeff_set);
     delete[] constants;
     delete[] onerad_dynamic;
     delete[] onerad_frozen;
@@ -156,9 +263,8 @@ void PairHertzSJKR::allocate()
   atom_ntypes = n;
 
   memory->create(setflag, n + 1, n + 1, "pair:setflag");
-  memory->create(coeff_set, n + 1, n + 1, "pair:coeff_set");
   for (int i = 0; i <= n; i++)
-    for (int j = 0; j <= n; j++) setflag[i][j] = coeff_set[i][j] = 0;
+    for (int j = 0; j <= n; j++) setflag[i][j] = 0;
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
   memory->create(kn, n + 1, n + 1, "pair:kn");
   memory->create(kt, n + 1, n + 1, "pair:kt");
@@ -177,71 +283,73 @@ void PairHertzSJKR::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style hertz/sjkr [tangential_reduce no|yes] [dt_check FRACTION|no] [vmax V]
+   pair_style hertz/sjkr [tangential_reduce no|yes] [coulomb strict|liggghts]
+                         [dt_check FRACTION|no] [vmax V]
 ------------------------------------------------------------------------- */
 
 void PairHertzSJKR::settings(int narg, char **arg)
 {
   tangential_reduce = 0;
+  coulomb_strict = 1;
   dt_check_fraction = 0.2;
   vmax = 1.0;
 
+  // a finite number, or an error naming the keyword
+  auto number = [&](const char *key, const char *word) {
+    double value;
+    if (!parse_finite(word, value))
+      error->all(FLERR, "Pair style hertz/sjkr {} needs a finite number, got {}", key, word);
+    return value;
+  };
+
   int iarg = 0;
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "tangential_reduce") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style hertz/sjkr tangential_reduce", error);
-      tangential_reduce = utils::logical(FLERR, arg[iarg + 1], false, lmp);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "dt_check") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style hertz/sjkr dt_check", error);
-      if (strcmp(arg[iarg + 1], "no") == 0) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style hertz/sjkr " + key, error);
+    const char *value = arg[iarg + 1];
+    if (key == "tangential_reduce") {
+      tangential_reduce = utils::logical(FLERR, value, false, lmp);
+    } else if (key == "coulomb") {
+      if (strcmp(value, "strict") == 0)
+        coulomb_strict = 1;
+      else if (strcmp(value, "liggghts") == 0)
+        coulomb_strict = 0;
+      else
+        error->all(FLERR, "Pair style hertz/sjkr coulomb must be strict or liggghts, got {}",
+                   value);
+    } else if (key == "dt_check") {
+      if (strcmp(value, "no") == 0) {
         dt_check_fraction = 0.0;
       } else {
-        dt_check_fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        dt_check_fraction = number("dt_check", value);
         if (dt_check_fraction <= 0.0)
           error->all(FLERR, "Pair style hertz/sjkr dt_check fraction must be > 0 or 'no', got {}",
-                     arg[iarg + 1]);
+                     value);
       }
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "vmax") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style hertz/sjkr vmax", error);
-      vmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (vmax <= 0.0)
-        error->all(FLERR, "Pair style hertz/sjkr vmax must be > 0, got {}", arg[iarg + 1]);
-      iarg += 2;
+    } else if (key == "vmax") {
+      vmax = number("vmax", value);
+      if (vmax <= 0.0) error->all(FLERR, "Pair style hertz/sjkr vmax must be > 0, got {}", value);
     } else {
-      error->all(FLERR, "Unknown pair_style hertz/sjkr keyword: {}", arg[iarg]);
+      error->all(FLERR, "Unknown pair_style hertz/sjkr keyword: {}", key);
     }
+    iarg += 2;
   }
 }
 
 /* ---------------------------------------------------------------------- */
 
-void PairHertzSJKR::check_values(const std::string &where, double kn_, double kt_, double e_,
-                                 double mu_, double c_)
+void PairHertzSJKR::set_pair(int i, int j, const double *v)
 {
-  if (kn_ < 0.0) error->all(FLERR, "{}: kn must be >= 0, got {}", where, kn_);
-  if (kt_ < 0.0) error->all(FLERR, "{}: kt must be >= 0, got {}", where, kt_);
-  if (e_ <= 0.0 || e_ > 1.0) error->all(FLERR, "{}: e must be in (0,1], got {}", where, e_);
-  if (mu_ < 0.0) error->all(FLERR, "{}: mu must be >= 0, got {}", where, mu_);
-  if (c_ < 0.0) error->all(FLERR, "{}: cohesion must be >= 0, got {}", where, c_);
-}
-
-void PairHertzSJKR::set_pair(int i, int j, double kn_, double kt_, double e_, double mu_,
-                             double c_)
-{
-  kn[i][j] = kn[j][i] = kn_;
-  kt[i][j] = kt[j][i] = kt_;
-  restitution[i][j] = restitution[j][i] = e_;
-  mu[i][j] = mu[j][i] = mu_;
-  cohesion[i][j] = cohesion[j][i] = c_;
-  coeff_set[i][j] = coeff_set[j][i] = 1;
-  setflag[i][j] = 1;
+  kn[i][j] = kn[j][i] = v[KN];
+  kt[i][j] = kt[j][i] = v[KT];
+  restitution[i][j] = restitution[j][i] = v[E];
+  mu[i][j] = mu[j][i] = v[MU];
+  cohesion[i][j] = cohesion[j][i] = v[C];
+  setflag[i][j] = setflag[j][i] = 1;
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J kn KN kt KT e E mu MU [cohesion C]
-   pair_coeff I J E_mod Y nu NU e E mu MU [cohesion C]
+   pair_coeff I J keyword value ... (kn kt | E_mod nu) e mu [cohesion]
    pair_coeff * * FILE name_1 ... name_ntypes
 ------------------------------------------------------------------------- */
 
@@ -250,71 +358,48 @@ void PairHertzSJKR::coeff(int narg, char **arg)
   if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff hertz/sjkr", error);
   if (!allocated) allocate();
 
-  if (strcmp(arg[2], "kn") != 0 && strcmp(arg[2], "E_mod") != 0) {
+  if (!is_pair_keyword(arg[2])) {
     if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
       error->all(FLERR,
-                 "Unknown pair_coeff hertz/sjkr keyword: {} (expected kn or E_mod, or "
-                 "'pair_coeff * * FILE species...')",
+                 "Unknown pair_coeff hertz/sjkr keyword: {} (expected one of kn kt E_mod nu e "
+                 "mu cohesion, or 'pair_coeff * * FILE species...')",
                  arg[2]);
     read_file(arg[2], narg - 3, &arg[3]);
-  } else {
-    int ilo, ihi, jlo, jhi;
-    utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
-    utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-
-    double kn_ = -1.0, kt_ = -1.0, ymod = -1.0, nu_ = 2.0, e_ = -1.0, mu_ = -1.0, c_ = 0.0;
-    bool has_kn = false, has_kt = false, has_y = false, has_nu = false, has_e = false,
-         has_mu = false;
-    for (int iarg = 2; iarg < narg; iarg += 2) {
-      const std::string key = arg[iarg];
-      if (key != "kn" && key != "kt" && key != "E_mod" && key != "nu" && key != "e" &&
-          key != "mu" && key != "cohesion")
-        error->all(FLERR, "Unknown pair_coeff hertz/sjkr keyword: {}", key);
-      if (iarg + 1 >= narg)
-        error->all(FLERR, "Missing value for pair_coeff hertz/sjkr keyword {}", key);
-      const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (key == "kn") { kn_ = value; has_kn = true; }
-      else if (key == "kt") { kt_ = value; has_kt = true; }
-      else if (key == "E_mod") { ymod = value; has_y = true; }
-      else if (key == "nu") { nu_ = value; has_nu = true; }
-      else if (key == "e") { e_ = value; has_e = true; }
-      else if (key == "mu") { mu_ = value; has_mu = true; }
-      else c_ = value;
-    }
-    if ((has_kn || has_kt) && (has_y || has_nu))
-      error->all(FLERR, "pair_coeff hertz/sjkr: use either kn/kt or E_mod/nu, not both");
-    if (has_y || has_nu) {
-      if (!has_y || !has_nu)
-        error->all(FLERR, "pair_coeff hertz/sjkr: keyword {} is required", has_y ? "nu" : "E_mod");
-      if (ymod < 0.0) error->all(FLERR, "pair_coeff hertz/sjkr: E_mod must be >= 0, got {}", ymod);
-      if (nu_ <= -1.0 || nu_ > 0.5)
-        error->all(FLERR, "pair_coeff hertz/sjkr: nu must be in (-1,0.5], got {}", nu_);
-      kn_ = gc::kn_from_material(ymod, nu_);
-      kt_ = gc::kt_from_material(ymod, nu_);
-    } else {
-      if (!has_kn) error->all(FLERR, "pair_coeff hertz/sjkr: keyword kn is required");
-      if (!has_kt) error->all(FLERR, "pair_coeff hertz/sjkr: keyword kt is required");
-    }
-    if (!has_e) error->all(FLERR, "pair_coeff hertz/sjkr: keyword e is required");
-    if (!has_mu) error->all(FLERR, "pair_coeff hertz/sjkr: keyword mu is required");
-    check_values("pair_coeff hertz/sjkr", kn_, kt_, e_, mu_, c_);
-
-    int count = 0;
-    for (int i = ilo; i <= ihi; i++)
-      for (int j = MAX(jlo, i); j <= jhi; j++) {
-        set_pair(i, j, kn_, kt_, e_, mu_, c_);
-        count++;
-      }
-    if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
+    return;
   }
 
-  // Pair::init() refuses an unset I,I pair with a generic message before the
-  // style is asked; init_one() names the missing pair instead.
-  for (int i = 1; i <= atom->ntypes; i++) setflag[i][i] = 1;
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  std::vector<std::string> words(arg + 2, arg + narg);
+  PairKeywords keys;
+  std::string message = parse_pair_keywords(words, keys);
+  if (message.empty() && keys.stiffness == PairKeywords::SPECIES)
+    message = "keywords kn and kt (or E_mod and nu) are required";
+  double v[NCOEFF];
+  if (message.empty()) {
+    keys.coefficients(v);
+    message = check_coefficients(v);
+  }
+  if (!message.empty()) error->all(FLERR, "pair_coeff hertz/sjkr {} {}: {}", arg[0], arg[1], message);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      set_pair(i, j, v);
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
 }
 
 /* ----------------------------------------------------------------------
-   table file: one line per species pair "name_i name_j kn kt e mu C"
+   table file, one entry per line (# starts a comment):
+     name_i name_j kn kt e mu C               positional pair line
+     name_i name_j keyword value ...          keyword pair line (pair_coeff keywords)
+     species NAME E_mod Y nu NU               material of a species
+   A keyword pair line without kn/kt or E_mod/nu combines the two species'
+   materials. Rank 0 reads; problems are reported by all ranks together.
 ------------------------------------------------------------------------- */
 
 void PairHertzSJKR::read_file(const char *file, int nnames, char **names)
@@ -330,53 +415,8 @@ void PairHertzSJKR::read_file(const char *file, int nnames, char **names)
   std::vector<double> values((size_t) (n + 1) * (n + 1) * NCOEFF, 0.0);
   std::vector<int> found((size_t) (n + 1) * (n + 1), 0);
 
-  // rank 0 reads; a problem is reported by all ranks together, never by one alone
   std::string message;
-  if (comm->me == 0) {
-    struct Entry {
-      std::string a, b;
-      double v[NCOEFF];
-    };
-    std::vector<Entry> entries;
-    try {
-      PotentialFileReader reader(lmp, file, "hertz/sjkr");
-      char *line;
-      int lineno = 0;
-      while ((line = reader.next_line(2 + NCOEFF))) {
-        ++lineno;
-        ValueTokenizer words(line);
-        if (words.count() != 2 + NCOEFF)
-          throw TokenizerException(fmt::format("entry {} has {} words, expected {}", lineno,
-                                               words.count(), 2 + NCOEFF),
-                                   utils::trim(line));
-        Entry e;
-        e.a = words.next_string();
-        e.b = words.next_string();
-        for (double &x : e.v) x = words.next_double();
-        entries.push_back(e);
-      }
-    } catch (std::exception &e) {
-      message = fmt::format("Error reading hertz/sjkr file {}: {}", file, e.what());
-    }
-
-    for (int i = 1; i <= n; i++) {
-      if (strcmp(names[i - 1], "NULL") == 0) continue;
-      for (int j = i; j <= n; j++) {
-        if (strcmp(names[j - 1], "NULL") == 0) continue;
-        const Entry *hit = nullptr;
-        for (const auto &e : entries)
-          if ((e.a == names[i - 1] && e.b == names[j - 1]) ||
-              (e.a == names[j - 1] && e.b == names[i - 1]))
-            hit = &e;
-        if (!hit && message.empty())
-          message = fmt::format("hertz/sjkr file {} has no entry for species pair {} {} (types {} {})",
-                                file, names[i - 1], names[j - 1], i, j);
-        if (!hit) continue;
-        found[i * (n + 1) + j] = 1;
-        for (int k = 0; k < NCOEFF; k++) values[(i * (n + 1) + j) * NCOEFF + k] = hit->v[k];
-      }
-    }
-  }
+  if (comm->me == 0) message = read_table(file, names, n, values, found);
 
   int len = (int) message.size();
   MPI_Bcast(&len, 1, MPI_INT, 0, world);
@@ -389,13 +429,134 @@ void PairHertzSJKR::read_file(const char *file, int nnames, char **names)
   MPI_Bcast(found.data(), (int) found.size(), MPI_INT, 0, world);
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++)
-      if (found[i * (n + 1) + j]) {
-        const double *v = &values[(i * (n + 1) + j) * NCOEFF];
-        check_values(fmt::format("hertz/sjkr file {} types {} {} ({} {})", file, i, j, names[i - 1],
-                                 names[j - 1]),
-                     v[0], v[1], v[2], v[3], v[4]);
-        set_pair(i, j, v[0], v[1], v[2], v[3], v[4]);
+      if (found[i * (n + 1) + j]) set_pair(i, j, &values[(i * (n + 1) + j) * NCOEFF]);
+}
+
+// rank 0: parse the whole file, then resolve the mapped species pairs
+std::string PairHertzSJKR::read_table(const char *file, char **names, int n,
+                                      std::vector<double> &values, std::vector<int> &found)
+{
+  const std::string where = fmt::format("hertz/sjkr file {}", file);
+  const std::string path = utils::get_potential_file_path(file);
+  std::ifstream in(path);
+  if (path.empty() || !in) return fmt::format("Error reading {}: cannot open it", where);
+  const std::string units = utils::get_potential_units(path, "hertz/sjkr");
+  if (!units.empty() && units != update->unit_style)
+    return fmt::format("{} is for {} units but {} units are in use", where, units,
+                       update->unit_style);
+
+  struct Material {
+    double youngs, poisson;
+    int line;
+  };
+  struct Entry {
+    PairKeywords keys;
+    int line;
+  };
+  std::map<std::string, Material> species;
+  std::map<std::pair<std::string, std::string>, Entry> pairs;    // names sorted
+
+  std::string text;
+  int lineno = 0;
+  while (std::getline(in, text)) {
+    ++lineno;
+    const auto hash = text.find('#');
+    if (hash != std::string::npos) text.erase(hash);
+    const auto words = utils::split_words(text);
+    if (words.empty()) continue;
+    const std::string at = fmt::format("{} line {}", where, lineno);
+
+    if (words[0] == "species") {
+      // species NAME E_mod Y nu NU, keywords in any order
+      if (words.size() != 6)
+        return fmt::format("{}: 'species NAME E_mod Y nu NU' needs 6 words, got {}", at,
+                           words.size());
+      double y = -1.0, nu = 0.0;
+      bool has_y = false, has_nu = false;
+      for (size_t k = 2; k < 6; k += 2) {
+        bool &seen = (words[k] == "E_mod") ? has_y : has_nu;
+        if (words[k] != "E_mod" && words[k] != "nu")
+          return fmt::format("{}: unknown species keyword {} (expected E_mod and nu)", at, words[k]);
+        if (seen) return fmt::format("{}: keyword {} given twice", at, words[k]);
+        seen = true;
+        double &dest = (words[k] == "E_mod") ? y : nu;
+        if (!parse_finite(words[k + 1], dest))
+          return fmt::format("{}: {} needs a finite number, got {}", at, words[k], words[k + 1]);
       }
+      std::string bad = check_material(y, nu);
+      if (!bad.empty()) return fmt::format("{}: species {}: {}", at, words[1], bad);
+      auto it = species.find(words[1]);
+      if (it != species.end())
+        return fmt::format("{}: species {} is already defined on line {}", at, words[1],
+                           it->second.line);
+      species[words[1]] = {y, nu, lineno};
+      continue;
+    }
+
+    if (words.size() < 3) return fmt::format("{}: expected a species pair and its coefficients", at);
+    Entry entry;
+    entry.line = lineno;
+    std::string bad;
+    if (is_pair_keyword(words[2])) {
+      bad = parse_pair_keywords(std::vector<std::string>(words.begin() + 2, words.end()),
+                                entry.keys);
+    } else {
+      // positional: name_i name_j kn kt e mu C
+      if (words.size() != 2 + NCOEFF)
+        return fmt::format("{}: expected 'name_i name_j kn kt e mu C' ({} words) or keywords, "
+                           "got {} words",
+                           at, 2 + NCOEFF, words.size());
+      static const char *const order[NCOEFF] = {"kn", "kt", "e", "mu", "cohesion"};
+      std::vector<std::string> keyed;
+      for (int k = 0; k < NCOEFF; k++) {
+        keyed.push_back(order[k]);
+        keyed.push_back(words[2 + k]);
+      }
+      bad = parse_pair_keywords(keyed, entry.keys);
+    }
+    if (bad.empty() && entry.keys.stiffness != PairKeywords::SPECIES) {
+      double v[NCOEFF];
+      entry.keys.coefficients(v);
+      bad = check_coefficients(v);
+    }
+    if (!bad.empty()) return fmt::format("{} ({} {}): {}", at, words[0], words[1], bad);
+    const auto key = species_pair(words[0], words[1]);
+    auto it = pairs.find(key);
+    if (it != pairs.end())
+      return fmt::format("{}: species pair {} {} is already given on line {}", at, words[0],
+                         words[1], it->second.line);
+    pairs[key] = entry;
+  }
+
+  for (int i = 1; i <= n; i++) {
+    if (strcmp(names[i - 1], "NULL") == 0) continue;
+    for (int j = i; j <= n; j++) {
+      if (strcmp(names[j - 1], "NULL") == 0) continue;
+      const std::string a = names[i - 1], b = names[j - 1];
+      auto it = pairs.find(species_pair(a, b));
+      if (it == pairs.end())
+        return fmt::format("{} has no entry for species pair {} {} (types {} {})", where, a, b, i,
+                           j);
+      PairKeywords keys = it->second.keys;
+      if (keys.stiffness == PairKeywords::SPECIES) {
+        for (const auto &name : {a, b})
+          if (!species.count(name))
+            return fmt::format("{} line {} ({} {}) takes its stiffness from the species, but "
+                               "species {} has no 'species {} E_mod Y nu NU' line",
+                               where, it->second.line, a, b, name, name);
+        const Material &mi = species[a], &mj = species[b];
+        keys.value[PairKeywords::KN] =
+            gc::kn_from_materials(mi.youngs, mi.poisson, mj.youngs, mj.poisson);
+        keys.value[PairKeywords::KT] =
+            gc::kt_from_materials(mi.youngs, mi.poisson, mj.youngs, mj.poisson);
+        keys.stiffness = PairKeywords::STIFFNESS;
+      }
+      double *v = &values[(i * (n + 1) + j) * NCOEFF];
+      keys.coefficients(v);
+      found[i * (n + 1) + j] = 1;
+    }
+  }
+  return "";
 }
 
 /* ---------------------------------------------------------------------- */
@@ -464,33 +625,44 @@ void PairHertzSJKR::init_style()
 }
 
 /* ----------------------------------------------------------------------
-   warn when dt > fraction * Hertz contact time for any type pair present,
-   using the smallest particle of each type (the shortest contact time)
+   warn when dt > fraction * Hertz contact time for any type pair present.
+   Each type is represented by its sphere with the shortest like-pair
+   contact time (smallest m^2/R), chosen over all ranks as one atom, so the
+   check does not depend on the decomposition.
 ------------------------------------------------------------------------- */
 
 void PairHertzSJKR::check_timestep()
 {
   const int n = atom->ntypes;
-  std::vector<double> rmin(n + 1, INFINITY), mmin(n + 1, INFINITY);
-  std::vector<double> rall(n + 1), mall(n + 1);
+  // per type: key m^2/R, radius, mass of the local representative
+  std::vector<double> local(3 * (n + 1), INFINITY);
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = atom->type[i];
-    if (atom->radius[i] < rmin[t]) {
-      rmin[t] = atom->radius[i];
-      mmin[t] = atom->rmass[i];
+    const double r = atom->radius[i], m = atom->rmass[i];
+    if (r <= 0.0) continue;
+    const double key = m * m / r;
+    if (key < local[3 * t]) {
+      local[3 * t] = key;
+      local[3 * t + 1] = r;
+      local[3 * t + 2] = m;
     }
   }
-  MPI_Allreduce(rmin.data(), rall.data(), n + 1, MPI_DOUBLE, MPI_MIN, world);
-  MPI_Allreduce(mmin.data(), mall.data(), n + 1, MPI_DOUBLE, MPI_MIN, world);
+  std::vector<double> all(3 * (n + 1) * comm->nprocs);
+  MPI_Allgather(local.data(), 3 * (n + 1), MPI_DOUBLE, all.data(), 3 * (n + 1), MPI_DOUBLE, world);
   if (comm->me != 0) return;
+  std::vector<double> rep(3 * (n + 1), INFINITY);
+  for (int p = 0; p < comm->nprocs; p++)
+    for (int t = 1; t <= n; t++) {
+      const double *row = &all[3 * ((n + 1) * p + t)];
+      if (row[0] < rep[3 * t]) std::copy(row, row + 3, &rep[3 * t]);    // lowest rank wins ties
+    }
 
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) {
-      if (!coeff_set[i][j] || kn[i][j] <= 0.0) continue;
-      if (!std::isfinite(rall[i]) || !std::isfinite(rall[j])) continue;
-      if (rall[i] <= 0.0 || rall[j] <= 0.0) continue;
-      const double reff = gc::effective_radius(rall[i], rall[j]);
-      const double meff = gc::effective_mass(mall[i], mall[j]);
+      if (!setflag[i][j] || kn[i][j] <= 0.0) continue;
+      if (!std::isfinite(rep[3 * i]) || !std::isfinite(rep[3 * j])) continue;
+      const double reff = gc::effective_radius(rep[3 * i + 1], rep[3 * j + 1]);
+      const double meff = gc::effective_mass(rep[3 * i + 2], rep[3 * j + 2]);
       const double t_hertz = gc::hertz_contact_time(meff, reff, kn[i][j], vmax);
       if (dt > dt_check_fraction * t_hertz)
         error->warning(FLERR,
@@ -504,14 +676,19 @@ void PairHertzSJKR::check_timestep()
 
 double PairHertzSJKR::init_one(int i, int j)
 {
-  if (!coeff_set[i][j])
+  if (!setflag[i][j])
     error->all(FLERR,
                "Pair style hertz/sjkr: coefficients for type pair {} {} are not set (no mixing: "
                "every pair that can meet needs a pair_coeff line or a file entry)",
                i, j);
 
-  const auto c = gc::make_pair_constants(kn[i][j], kt[i][j], restitution[i][j], mu[i][j],
-                                         cohesion[i][j]);
+  // fix adapt writes the [i][j] entries through extract(): check them again
+  const double v[NCOEFF] = {kn[i][j], kt[i][j], restitution[i][j], mu[i][j], cohesion[i][j]};
+  const std::string bad = check_coefficients(v);
+  if (!bad.empty()) error->all(FLERR, "Pair style hertz/sjkr type pair {} {}: {}", i, j, bad);
+  set_pair(i, j, v);
+
+  const auto c = gc::make_pair_constants(v[KN], v[KT], v[E], v[MU], v[C]);
   constants[pair_slot(i, j)] = c;
   constants[pair_slot(j, i)] = c;
 
@@ -527,6 +704,7 @@ double PairHertzSJKR::init_one(int i, int j)
 void PairHertzSJKR::write_restart_settings(FILE *fp)
 {
   fwrite(&tangential_reduce, sizeof(int), 1, fp);
+  fwrite(&coulomb_strict, sizeof(int), 1, fp);
   fwrite(&dt_check_fraction, sizeof(double), 1, fp);
   fwrite(&vmax, sizeof(double), 1, fp);
 }
@@ -535,10 +713,12 @@ void PairHertzSJKR::read_restart_settings(FILE *fp)
 {
   if (comm->me == 0) {
     utils::sfread(FLERR, &tangential_reduce, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &coulomb_strict, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &dt_check_fraction, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &vmax, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&tangential_reduce, 1, MPI_INT, 0, world);
+  MPI_Bcast(&coulomb_strict, 1, MPI_INT, 0, world);
   MPI_Bcast(&dt_check_fraction, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&vmax, 1, MPI_DOUBLE, 0, world);
 }
@@ -548,8 +728,8 @@ void PairHertzSJKR::write_restart(FILE *fp)
   write_restart_settings(fp);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      fwrite(&coeff_set[i][j], sizeof(int), 1, fp);
-      if (coeff_set[i][j]) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
         const double v[NCOEFF] = {kn[i][j], kt[i][j], restitution[i][j], mu[i][j],
                                   cohesion[i][j]};
         fwrite(v, sizeof(double), NCOEFF, fp);
@@ -571,9 +751,8 @@ void PairHertzSJKR::read_restart(FILE *fp)
       double v[NCOEFF];
       if (me == 0) utils::sfread(FLERR, v, sizeof(double), NCOEFF, fp, nullptr, error);
       MPI_Bcast(v, NCOEFF, MPI_DOUBLE, 0, world);
-      set_pair(i, j, v[0], v[1], v[2], v[3], v[4]);
+      set_pair(i, j, v);
     }
-  for (int i = 1; i <= atom->ntypes; i++) setflag[i][i] = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -581,7 +760,7 @@ void PairHertzSJKR::read_restart(FILE *fp)
 void PairHertzSJKR::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
-    if (coeff_set[i][i])
+    if (setflag[i][i])
       fmt::print(fp, "{} kn {:.16g} kt {:.16g} e {:.16g} mu {:.16g} cohesion {:.16g}\n", i,
                  kn[i][i], kt[i][i], restitution[i][i], mu[i][i], cohesion[i][i]);
 }
@@ -590,7 +769,7 @@ void PairHertzSJKR::write_data_all(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      if (coeff_set[i][j])
+      if (setflag[i][j])
         fmt::print(fp, "{} {} kn {:.16g} kt {:.16g} e {:.16g} mu {:.16g} cohesion {:.16g}\n", i,
                    j, kn[i][j], kt[i][j], restitution[i][j], mu[i][j], cohesion[i][j]);
 }
@@ -602,64 +781,91 @@ void PairHertzSJKR::reset_dt()
   dt = update->dt;
 }
 
+/* ---------------------------------------------------------------------- */
+
+void PairHertzSJKR::same_position_error(int i, int j)
+{
+  error->one(FLERR, "Pair style hertz/sjkr: atoms {} and {} are at the same position", atom->tag[i],
+             atom->tag[j]);
+}
+
 /* ----------------------------------------------------------------------
-   one contact for compute pair/local: fforce*del is the normal force on i;
-   svector = ft(3), |ft|, vn(3), vt(3), f_coh, delta. History is not advanced.
+   the tangential displacement of pair i,j as seen from i (sign = +1), or
+   stored under j (sign = -1: it is antisymmetric); nullptr when the pair
+   list does not hold the pair (no history yet: a fresh contact)
+------------------------------------------------------------------------- */
+
+const double *PairHertzSJKR::find_history(int i, int j, double &sign)
+{
+  if (!fix_history || !fix_history->firstvalue) return nullptr;
+  const int nlocal = atom->nlocal;
+  // a half list has rows for owned atoms only, and a skip list (pair hybrid)
+  // not for the types it skips
+  auto has_row = [&](int k) {
+    return k < nlocal && !(list->iskip && list->iskip[atom->type[k]]);
+  };
+  for (int pass = 0; pass < 2; pass++) {
+    const int a = pass ? j : i, b = pass ? i : j;
+    if (!has_row(a)) continue;
+    const int jnum = list->numneigh[a];
+    const int *jlist = list->firstneigh[a];
+    // start after the previous hit: compute pair/local asks in list order
+    for (int k = 0; k < jnum; k++) {
+      if (++neighprev >= jnum) neighprev = 0;
+      if ((jlist[neighprev] & NEIGHMASK) == b) {
+        sign = pass ? -1.0 : 1.0;
+        return &fix_history->firstvalue[a][3 * neighprev];
+      }
+    }
+  }
+  return nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   one contact for compute pair/local, the pair loop's kernel without the
+   history update. fforce*del is the normal force on i; svector as pair
+   granular where the quantity exists: p1-p3 F_t on i, p4 |F_t|, p5-p9 0 (no
+   rolling or twisting), p10-p12 x_i - x_j; then p13 cohesive force, p14
+   overlap, p15-p17 tangential relative surface velocity, p18 normal relative
+   velocity (v_i - v_j).n
 ------------------------------------------------------------------------- */
 
 double PairHertzSJKR::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
                              double factor_lj, double &fforce)
 {
+  fforce = 0.0;
+  for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
+  double **x = atom->x;
+  for (int k = 0; k < 3; k++) svector[9 + k] = x[i][k] - x[j][k];
   const double radi = atom->radius[i];
   const double radj = atom->radius[j];
-  if (rsq >= (radi + radj) * (radi + radj)) {
-    fforce = 0.0;
-    for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
-    return 0.0;
-  }
+  if (rsq >= (radi + radj) * (radi + radj) || factor_lj == 0.0) return 0.0;
+  if (rsq == 0.0) same_position_error(i, j);
 
-  // find the history slot of j among i's neighbors, starting after the last hit
-  const int jnum = list->numneigh[i];
-  const int *jlist = list->firstneigh[i];
-  double *allhistory = fix_history->firstvalue[i];
-  for (int jj = 0; jj < jnum; jj++) {
-    neighprev++;
-    if (neighprev >= jnum) neighprev = 0;
-    if ((jlist[neighprev] & NEIGHMASK) == j) break;
-  }
-  double history[3] = {allhistory[3 * neighprev], allhistory[3 * neighprev + 1],
-                       allhistory[3 * neighprev + 2]};
+  double sign = 1.0;
+  const double *stored = find_history(i, j, sign);
+  double history[3] = {0.0, 0.0, 0.0};
+  if (stored)
+    for (int k = 0; k < 3; k++) history[k] = sign * stored[k];
 
-  double **x = atom->x;
-  double **v = atom->v;
-  double **omega = atom->omega;
   gc::ContactInput in;
-  for (int k = 0; k < 3; k++) {
-    in.dx[k] = x[i][k] - x[j][k];
-    in.vr[k] = v[i][k] - v[j][k];
-    in.wi[k] = omega[i][k];
-    in.wj[k] = omega[j][k];
-  }
-  in.rsq = rsq;
-  in.ri = radi;
-  in.rj = radj;
-  in.meff = effective_mass(i, j, atom->rmass, atom->mask, freeze_group_bit,
-                           fix_rigid ? mass_rigid : nullptr);
+  fill_contact_input(in, i, j, svector[9], svector[10], svector[11], rsq, radi, radj,
+                     effective_mass(i, j, atom->rmass, atom->mask, freeze_group_bit,
+                                    fix_rigid ? mass_rigid : nullptr),
+                     atom->v, atom->omega);
   gc::ContactOutput out;
   gc::hertz_sjkr_contact(pair_constants(itype, jtype), in, history, dt, false, tangential_reduce,
-                         out);
+                         coulomb_strict, out);
 
-  const double r = sqrt(rsq);
-  fforce = factor_lj * out.fn_total / r;
-  const double ftmag = sqrt(out.ft[0] * out.ft[0] + out.ft[1] * out.ft[1] + out.ft[2] * out.ft[2]);
+  fforce = factor_lj * out.fn_total / sqrt(rsq);
   for (int k = 0; k < 3; k++) {
     svector[k] = factor_lj * out.ft[k];
-    svector[4 + k] = out.vn * in.dx[k] / r;
-    svector[7 + k] = out.vt[k];
+    svector[14 + k] = out.vt[k];
   }
-  svector[3] = factor_lj * ftmag;
-  svector[10] = out.f_coh;
-  svector[11] = out.delta;
+  svector[3] = factor_lj * sqrt(out.ft[0] * out.ft[0] + out.ft[1] * out.ft[1] + out.ft[2] * out.ft[2]);
+  svector[12] = factor_lj * out.f_coh;
+  svector[13] = out.delta;
+  svector[17] = out.vn;
   return 0.0;
 }
 
@@ -677,7 +883,10 @@ void PairHertzSJKR::unpack_forward_comm(int n, int first, double *buf)
   for (int i = 0; i < n; i++) mass_rigid[first + i] = buf[i];
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   per-type-pair tables for fix adapt and Python; init_one() checks what
+   was written into them
+------------------------------------------------------------------------- */
 
 void *PairHertzSJKR::extract(const char *str, int &dim)
 {

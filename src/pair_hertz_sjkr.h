@@ -12,6 +12,7 @@
 #include "contact_hertz_sjkr.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -43,12 +44,13 @@ class PairHertzSJKR : public Pair {
  protected:
   // settings
   int tangential_reduce;
+  int coulomb_strict;          // 1: |F_t| <= mu |F_n| always; 0: LIGGGHTS 3.x
   double dt_check_fraction;    // 0 disables the time-step check
   double vmax;
 
-  // per type pair coefficients, symmetric, indexed [1..ntypes]
+  // per type pair coefficients, symmetric, indexed [1..ntypes]; setflag says
+  // which pairs this style owns (pair hybrid maps the others elsewhere)
   double **kn, **kt, **restitution, **mu, **cohesion;
-  int **coeff_set;    // the real "was this pair set" flag, see coeff()
   granlube::contact::PairConstants *constants;    // flat (ntypes+1)^2, built in init_one
 
   double dt;
@@ -57,7 +59,6 @@ class PairHertzSJKR : public Pair {
   int nmax;
   double *mass_rigid;
   class Fix *fix_rigid;
-  class FixDummy *fix_dummy;
   class FixNeighHistory *fix_history;
   std::string history_id;
 
@@ -66,15 +67,36 @@ class PairHertzSJKR : public Pair {
 
   template <class Tally>
   void eval(int iifrom, int iito, double **f, double **torque, bool update_history, Tally &&tally);
-  template <bool UPDATE_HISTORY, bool TANGENTIAL_REDUCE, bool SPECIAL, class Tally>
+  template <bool UPDATE_HISTORY, bool TANGENTIAL_REDUCE, bool STRICT, bool SPECIAL, class Tally>
   void eval_loop(int iifrom, int iito, double **f, double **torque, Tally &tally);
 
   void refresh_rigid_masses();
   void allocate();
-  void set_pair(int, int, double, double, double, double, double);
-  void check_values(const std::string &, double, double, double, double, double);
+  void set_pair(int, int, const double *);
   void read_file(const char *, int, char **);
+  std::string read_table(const char *, char **, int, std::vector<double> &, std::vector<int> &);
   void check_timestep();
+  const double *find_history(int i, int j, double &sign);
+  [[noreturn]] void same_position_error(int i, int j);
+
+  // the kernel's input for pair i,j; dx = x_i - x_j, rsq = |dx|^2
+  static void fill_contact_input(granlube::contact::ContactInput &in, int i, int j, double delx,
+                                 double dely, double delz, double rsq, double radi, double radj,
+                                 double meff, double **v, double **omega)
+  {
+    in.dx[0] = delx;
+    in.dx[1] = dely;
+    in.dx[2] = delz;
+    in.rsq = rsq;
+    in.ri = radi;
+    in.rj = radj;
+    in.meff = meff;
+    for (int k = 0; k < 3; k++) {
+      in.vr[k] = v[i][k] - v[j][k];
+      in.wi[k] = omega[i][k];
+      in.wj[k] = omega[j][k];
+    }
+  }
   // m* of a pair; a frozen partner counts as infinitely heavy, a rigid-body
   // member has its body's mass (mass_rigid > 0). Arguments are locals of the
   // caller, so the pair loop does not reload members after every force store.

@@ -41,15 +41,17 @@ void PairHertzSJKR::eval(int iifrom, int iito, double **f, double **torque, bool
   const bool special = atom->molecular != Atom::ATOMIC;
   with_constant(update_history, [&](auto update) {
     with_constant(tangential_reduce, [&](auto reduce) {
-      with_constant(special, [&](auto bonds) {
-        eval_loop<decltype(update)::value, decltype(reduce)::value, decltype(bonds)::value>(
-            iifrom, iito, f, torque, tally);
+      with_constant(coulomb_strict, [&](auto strict) {
+        with_constant(special, [&](auto bonds) {
+          eval_loop<decltype(update)::value, decltype(reduce)::value, decltype(strict)::value,
+                    decltype(bonds)::value>(iifrom, iito, f, torque, tally);
+        });
       });
     });
   });
 }
 
-template <bool UPDATE_HISTORY, bool TANGENTIAL_REDUCE, bool SPECIAL, class Tally>
+template <bool UPDATE_HISTORY, bool TANGENTIAL_REDUCE, bool STRICT, bool SPECIAL, class Tally>
 void PairHertzSJKR::eval_loop(int iifrom, int iito, double **f, double **torque, Tally &tally)
 {
   namespace gc = granlube::contact;
@@ -110,24 +112,16 @@ void PairHertzSJKR::eval_loop(int iifrom, int iito, double **f, double **torque,
         continue;
       }
       touch[jj] = 1;
+      // the contact normal is undefined: stop rather than spread NaN
+      if (__builtin_expect(rsq == 0.0, 0)) same_position_error(i, j);
 
       // declared per contact so that the compiler drops the outputs not used here
       gc::ContactInput in;
       gc::ContactOutput out;
-      in.dx[0] = delx;
-      in.dx[1] = dely;
-      in.dx[2] = delz;
-      in.rsq = rsq;
-      in.ri = radi;
-      in.rj = radj;
-      in.meff = effective_mass(i, j, rmass, mask, freeze_bit, mrigid);
-      for (int k = 0; k < 3; k++) {
-        in.vr[k] = v[i][k] - v[j][k];
-        in.wi[k] = omega[i][k];
-        in.wj[k] = omega[j][k];
-      }
+      fill_contact_input(in, i, j, delx, dely, delz, rsq, radi, radj,
+                         effective_mass(i, j, rmass, mask, freeze_bit, mrigid), v, omega);
       gc::hertz_sjkr_contact(pc[itype * stride + type[j]], in, history, dt_local, UPDATE_HISTORY,
-                             TANGENTIAL_REDUCE, out);
+                             TANGENTIAL_REDUCE, STRICT, out);
 
       // special bonds between spheres are rare: scale only when they apply
       if (SPECIAL && factor_lj != 1.0)

@@ -23,7 +23,8 @@ add_executable(test_lammps
   lammps/test_pair_hertz_sjkr.cpp
   lammps/test_pair_errors.cpp
   lammps/test_computes.cpp
-  lammps/test_consistency.cpp)
+  lammps/test_consistency.cpp
+  lammps/test_table.cpp)
 target_include_directories(test_lammps PRIVATE ${CMAKE_SOURCE_DIR}/src ${LAMMPS_SOURCE_DIR})
 target_link_libraries(test_lammps PRIVATE ${LAMMPS_LIBRARY} MPI::MPI_C GTest::gtest)
 target_compile_definitions(test_lammps PRIVATE

@@ -52,7 +52,7 @@ Collision collide(const PairConstants &c, double ri, double rj, double mi, doubl
   ContactOutput out{};
   auto force = [&](double dist, double vel) {
     ContactInput in = head_on(ri, rj, ri + rj - dist, vel, meff);
-    hertz_sjkr_contact(c, in, history, dt, true, false, out);
+    hertz_sjkr_contact(c, in, history, dt, true, false, true, out);
     return out.fn_total;
   };
   double f = 0.0;
@@ -163,13 +163,13 @@ TEST(ContactMath, CohesionBalancesWeightAtPredictedOverlap)
   EXPECT_NEAR(delta / reff, std::pow(2.0 * pi * cval / kn, 2), 0.05 * delta / reff);
   double history[3] = {0, 0, 0};
   ContactOutput out{};
-  hertz_sjkr_contact(c, head_on(ri, rj, delta, 0.0, 1e-3), history, 1e-5, true, false, out);
+  hertz_sjkr_contact(c, head_on(ri, rj, delta, 0.0, 1e-3), history, 1e-5, true, false, true, out);
   EXPECT_NEAR(out.fn_total, weight, 1e-9 * kn * reff * reff);
   EXPECT_GT(out.f_coh, 0.0);
 
   // the same contact without cohesion has no attraction at all
   const auto dry = make_pair_constants(kn, kn, 0.3, 0.1, 0.0);
-  hertz_sjkr_contact(dry, head_on(ri, rj, delta, 0.0, 1e-3), history, 1e-5, true, false, out);
+  hertz_sjkr_contact(dry, head_on(ri, rj, delta, 0.0, 1e-3), history, 1e-5, true, false, true, out);
   EXPECT_EQ(out.f_coh, 0.0);
   // delta goes through r = ri + rj - delta and back: relative round-off ~ eps R/delta
   EXPECT_NEAR(out.fn_total, kn * std::sqrt(reff * delta) * delta, 1e-12 * out.fn_total);
@@ -186,7 +186,7 @@ TEST(ContactMath, CoulombLimitAndStick)
   const double dt = 1e-5;
   bool slipped = false;
   for (int step = 0; step < 2000; ++step) {
-    hertz_sjkr_contact(c, in, history, dt, true, false, out);
+    hertz_sjkr_contact(c, in, history, dt, true, false, true, out);
     const double ft = std::sqrt(out.ft[0] * out.ft[0] + out.ft[1] * out.ft[1] + out.ft[2] * out.ft[2]);
     ASSERT_LE(ft, mu * std::fabs(out.fn_ref) * (1.0 + 1e-12)) << "step " << step;
     EXPECT_EQ(out.ft[0], 0.0);    // tangential force stays in the tangent plane
@@ -203,7 +203,7 @@ TEST(ContactMath, CoulombLimitAndStick)
   // stick: a small displacement well below the limit gives the elastic + damping force
   double small[3] = {0.0, 1e-7, 0.0};
   in.vr[1] = 0.0;
-  hertz_sjkr_contact(c, in, small, dt, false, false, out);
+  hertz_sjkr_contact(c, in, small, dt, false, false, true, out);
   EXPECT_FALSE(out.sliding);
   const double a = std::sqrt(effective_radius(ri, rj) * 1e-3);
   EXPECT_NEAR(out.ft[1], -c.kt * a * 1e-7, 1e-12);
@@ -216,8 +216,8 @@ TEST(ContactMath, TangentialReduceUsesNetNormalForce)
   ContactInput in = head_on(ri, rj, 2e-4, 0.0, 4e-4);
   double h1[3] = {0.0, 1.0, 0.0}, h2[3] = {0.0, 1.0, 0.0};    // far beyond the limit
   ContactOutput plain{}, reduced{};
-  hertz_sjkr_contact(c, in, h1, 1e-5, false, false, plain);
-  hertz_sjkr_contact(c, in, h2, 1e-5, false, true, reduced);
+  hertz_sjkr_contact(c, in, h1, 1e-5, false, false, true, plain);
+  hertz_sjkr_contact(c, in, h2, 1e-5, false, true, true, reduced);
   EXPECT_NEAR(std::fabs(plain.ft[1]), 0.1 * std::fabs(plain.fn_ref), 1e-12);
   EXPECT_NEAR(std::fabs(reduced.ft[1]), 0.1 * std::fabs(plain.fn_ref - plain.f_coh), 1e-12);
 }
@@ -249,8 +249,8 @@ TEST(ContactMath, SwappingPartnersNegatesForcesExactly)
   double ha[3] = {1e-4, 2e-4, -1e-4}, hb[3] = {-1e-4, -2e-4, 1e-4};
   ContactOutput oa{}, ob{};
   for (int step = 0; step < 50; ++step) {
-    hertz_sjkr_contact(c, a, ha, 1e-5, true, false, oa);
-    hertz_sjkr_contact(c, b, hb, 1e-5, true, false, ob);
+    hertz_sjkr_contact(c, a, ha, 1e-5, true, false, true, oa);
+    hertz_sjkr_contact(c, b, hb, 1e-5, true, false, true, ob);
     for (int k = 0; k < 3; ++k) {
       ASSERT_EQ(oa.f[k], -ob.f[k]);
       ASSERT_EQ(oa.torque_i[k], ob.torque_j[k]);

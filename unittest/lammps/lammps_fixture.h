@@ -27,6 +27,15 @@
 namespace granlube_test {
 
 inline std::string plugin_path() { return GRANLUBE_PLUGIN; }
+
+// an empty 2-type box for atom style sphere, 4 x 4 x 4 around the origin
+const std::string kSphereBox = R"(
+units lj
+atom_style sphere
+comm_modify vel yes
+region box block -2 2 -2 2 -2 2
+create_box 2 box
+)";
 inline std::string potentials_dir() { return GRANLUBE_POTENTIALS; }
 
 class Lammps {

@@ -51,10 +51,35 @@ std::vector<std::array<double, 3>> sphere_points(int k)
   return p;
 }
 
+// Fraction of the surface of a sphere of radius ri inside a sphere of radius rj
+// at centre distance r, by the midpoint rule over the polar angle t < kRuleSpan
+// (from the line of centres; a d = 0.1 sphere on a d = 1 sphere reaches less
+// than 0.11): the band at t has area fraction sin(t) dt / 2 and is inside when
+// its distance to the other centre is below rj.
+constexpr int kRuleCells = 1000000;
+constexpr double kRuleSpan = 0.25;
+// the rule misplaces at most one cell at the edge of the cap
+constexpr double kRuleError = 0.5 * std::sin(kRuleSpan) * kRuleSpan / kRuleCells;
+double covered_fraction(double ri, double rj, double r)
+{
+  const double dt = kRuleSpan / kRuleCells;
+  auto inside = [&](double t) { return ri * ri + r * r - 2.0 * ri * r * std::cos(t) < rj * rj; };
+  EXPECT_FALSE(inside(kRuleSpan)) << "the cap reaches beyond the integration range";
+  double sum = 0.0;
+  for (int k = 0; k < kRuleCells; ++k) {
+    const double t = (k + 0.5) * dt;
+    if (inside(t)) sum += 0.5 * std::sin(t) * dt;
+  }
+  return sum;
+}
+
 }    // namespace
 
 TEST(Computes, CoverageCountsProjectedCircles)
 {
+  const double cap_bridge = covered_fraction(0.5, 0.05, 0.525);
+  const double cap_far = covered_fraction(0.5, 0.05, 0.55 - 1e-4);
+  ASSERT_GT(cap_far, 100 * kRuleError);
   for (const auto &var : kVariants)
     for (int k : {1, 12, 60}) {
       Lammps lmp;
@@ -92,9 +117,11 @@ run 0
       EXPECT_NEAR(cov.at(1), (placed + 1) / 400.0, 1e-14) << var.newton << " " << var.neighbor;
       EXPECT_NEAR(cov.at(2), 1 / 400.0, 1e-15);
       EXPECT_EQ(cov.at(3), 0.0);    // lubricant is not in the compute group
+      // cap: the part of bulk 2's surface inside the bridging lubricant (centre
+      // 0.525 away), integrated numerically over the polar angle of bulk 2
       const auto cap = lmp.peratom("cap");
-      EXPECT_GT(cap.at(2), 0.0);
-      EXPECT_LT(cap.at(2), cov.at(2));    // a shallow cap is smaller than the projected circle
+      EXPECT_NEAR(cap.at(2), cap_bridge, kRuleError) << var.newton << " " << var.neighbor;
+      EXPECT_NEAR(cap.at(1), placed * cap_far + cap_bridge, (placed + 1) * kRuleError);
     }
 }
 
@@ -121,6 +148,7 @@ set type * diameter 1.0 mass 1.0
     lmp.cmds(kPair);
     lmp.cmds(R"(
 compute ct all contact/types
+compute cta all contact/types/atom
 compute ct1 all contact/types
 group one type 1
 compute ctg one contact/types
@@ -133,9 +161,9 @@ run 0
     EXPECT_DOUBLE_EQ(m[0][1], n);    // one contact per atom between layers
     EXPECT_DOUBLE_EQ(m[1][0], n);
     EXPECT_DOUBLE_EQ(lmp.global_scalar("ct1"), 3.0 * n);
-    const auto z = lmp.peratom("ct", 2);
-    const auto same1 = lmp.peratom("ct", 0);
-    const auto other = lmp.peratom("ct", 1);
+    const auto z = lmp.peratom("cta", 2);
+    const auto same1 = lmp.peratom("cta", 0);
+    const auto other = lmp.peratom("cta", 1);
     for (const auto &[id, zi] : z) ASSERT_DOUBLE_EQ(zi, 6.0) << var.newton << " " << var.neighbor;
     double sum = 0.0;
     for (const auto &[id, zi] : z) sum += zi;
@@ -215,6 +243,9 @@ create_box 2 box
           lmp.cmd(fmt::format("create_atoms 2 single {} {} {} units box remap yes", x + 0.549, y, z));
           lmp.cmd(fmt::format("create_atoms 2 single {} {} {} units box remap yes", x - 0.552, y, z));
           lmp.cmd(fmt::format("create_atoms 2 single {} {} {} units box remap yes", x, y + 0.545, z));
+          // a lubricant pair touching each other above the bulk sphere
+          lmp.cmd(fmt::format("create_atoms 2 single {} {} {} units box remap yes", x, y, z + 0.57));
+          lmp.cmd(fmt::format("create_atoms 2 single {} {} {} units box remap yes", x + 0.099, y, z + 0.57));
         }
     lmp.cmds(R"(
 set type 1 diameter 1.0 mass 1.0
@@ -250,12 +281,141 @@ velocity all create 0.002 87287 loop geom
   const auto rerun = rows(dir + "/rerun.txt");
   ASSERT_EQ(run.size(), 11U);    // steps 0, 20, ..., 200
   EXPECT_EQ(run, rerun);
-  // the configuration is not trivial: contacts of both kinds exist
-  EXPECT_NE(run.front().find(' '), std::string::npos);
+  // the configuration is not trivial: bulk-lubricant and lubricant-lubricant
+  // contacts exist at the start (27 of each, 2 bulk-lubricant per bulk sphere)
   double step, sig, total, pl, ll;
   ASSERT_EQ(std::sscanf(run.front().c_str(), "%lf %lf %lf %lf %lf", &step, &sig, &total, &pl, &ll), 5);
-  EXPECT_GT(sig, 0.0);
-  EXPECT_GT(pl, 0.0);
+  EXPECT_EQ(pl, 54.0);
+  EXPECT_EQ(ll, 27.0);
+  EXPECT_EQ(total, 81.0);
+  EXPECT_NEAR(sig, 2.0 / 400.0, 1e-15);
   MPI_Barrier(MPI_COMM_WORLD);
   if (me == 0) std::system(("rm -rf " + dir).c_str());
+}
+
+// two bulk spheres 0.99 apart in a 2-type box
+const std::string kTwoBulk = R"(
+units lj
+atom_style sphere
+atom_modify map array
+comm_modify vel yes
+region box block -3 3 -3 3 -3 3
+create_box 2 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0.99 0 0
+)";
+
+TEST(Computes, DumpWildcardGivesEveryPerAtomColumn)
+{
+  // LAMMPS sizes c_ID[*] by a compute's global array when it has one: the
+  // per-atom counts are their own style, so the dump gets all N+1 columns
+  const std::string dir = granlube_test::shared_tempdir();
+  {
+    Lammps lmp;
+    lmp.cmds(kTwoBulk + R"(
+create_atoms 2 single 0 0.54 0
+set type 1 diameter 1.0 mass 1.0
+set type 2 diameter 0.1 mass 4.17e-4
+)");
+    lmp.cmds(kPair);
+    lmp.cmds("compute ct all contact/types\ncompute cta all contact/types/atom\n");
+    lmp.cmd("dump d all custom 1 " + dir + "/d.txt id c_cta[*]");
+    lmp.cmd("dump_modify d sort id");
+    lmp.cmd("run 0");
+  }
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) {
+    std::ifstream in(dir + "/d.txt");
+    std::string line, header;
+    std::vector<std::string> rows;
+    while (std::getline(in, line)) {
+      if (line.rfind("ITEM: ATOMS", 0) == 0)
+        header = line;
+      else if (!header.empty())
+        rows.push_back(line);
+    }
+    EXPECT_EQ(header, "ITEM: ATOMS id c_cta[1] c_cta[2] c_cta[3]");
+    ASSERT_EQ(rows.size(), 3U);
+    EXPECT_EQ(rows[0], "1 1 1 2");    // bulk 1: bulk 2 and the lubricant
+    EXPECT_EQ(rows[1], "2 1 0 1");
+    EXPECT_EQ(rows[2], "3 1 0 1");
+    std::system(("rm -rf " + dir).c_str());
+  }
+  // the global style has no per-atom output to mix up
+  EXPECT_LAMMPS_ERROR("units lj\natom_style sphere\nregion box block -3 3 -3 3 -3 3\ncreate_box 2 box\n"
+                      "compute ct all contact/types\ndump d all custom 1 /dev/null id c_ct[*]\n",
+                      "does not calculate per-atom values|does not compute per-atom");
+}
+
+TEST(Computes, TotalReusesTheArrayOfTheSameStep)
+{
+  Lammps lmp;
+  lmp.cmds(kTwoBulk + R"(
+set type * diameter 1.0 mass 1.0
+)");
+  lmp.cmds(kPair);
+  lmp.cmds("compute ct all contact/types\nrun 0\n");
+  EXPECT_EQ(lmp.global_array("ct")[0][0], 1.0);
+  // the atoms part without a new step: the scalar comes from this step's array
+  lmp.cmd("set atom 2 x 2.0");
+  EXPECT_EQ(lmp.global_scalar("ct"), 1.0);
+  lmp.cmd("run 1");    // a new step counts anew
+  EXPECT_EQ(lmp.global_scalar("ct"), 0.0);
+}
+
+TEST(Computes, ShortNeighborCutoffIsAnError)
+{
+  // pair_style zero 0.1 sizes the list far below the contact distance 1
+  const std::string lattice = R"(
+units lj
+atom_style sphere
+comm_modify vel yes
+lattice sc 1.003003004
+region box block 0 4 0 4 0 4
+create_box 1 box
+create_atoms 1 box
+set type 1 diameter 1.0 mass 1.0
+pair_style zero 0.1
+pair_coeff * *
+group all2 type 1
+)";
+  const struct {
+    const char *style, *output;
+  } cases[] = {{"contact/types", "c_c"},
+               {"contact/types/atom", "c_c[2]"},
+               {"coverage/atom all2", "c_c"}};
+  for (const auto &c : cases) {
+    const std::string style = c.style, name = style.substr(0, style.find(' '));
+    const std::string reduce =
+        name == "contact/types" ? "" : fmt::format("compute cc all reduce sum {}\n", c.output);
+    EXPECT_LAMMPS_ERROR(lattice + fmt::format("compute c all {}\n{}thermo_style custom step {}\nrun 0\n",
+                                              style, reduce, reduce.empty() ? "c_c" : "c_cc"),
+                        fmt::format("Compute {}: the neighbor list reaches 0.4, less than the contact "
+                                    "distance 1 of the largest spheres",
+                                    name));
+  }
+}
+
+TEST(Computes, CoverageOfAPointSphereIsAnError)
+{
+  EXPECT_LAMMPS_ERROR(R"(
+units lj
+atom_style sphere
+comm_modify vel yes
+region box block -3 3 -3 3 -3 3
+create_box 2 box
+create_atoms 1 single 0 0 0
+create_atoms 2 single 0.1 0 0
+set type 1 diameter 1.0 mass 1.0
+set type 2 diameter 0.0 mass 1e-4
+)" + kPair + R"(
+group lube type 2
+group bulk type 1
+compute c lube coverage/atom bulk
+compute s lube reduce max c_c
+thermo_style custom step c_s
+run 0
+)",
+                      "Compute coverage/atom: atom 2 in group lube has diameter 0");
 }

@@ -1,16 +1,14 @@
 // Bad input to pair hertz/sjkr: every case is a clear LAMMPS error, not a crash.
 #include "lammps_fixture.h"
 
+#include "force.h"
+#include "pair.h"
+
 #include <cstdio>
 
 namespace {
 
-const std::string kBox = R"(
-units lj
-atom_style sphere
-comm_modify vel yes
-region box block -2 2 -2 2 -2 2
-create_box 2 box
+const std::string kBox = granlube_test::kSphereBox + R"(
 create_atoms 1 single 0 0 0
 create_atoms 2 single 1 0 0
 set type 2 diameter 0.1
@@ -38,7 +36,7 @@ TEST(PairErrors, NegativeCoefficients)
   EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 kn 2e6 kt -1 e 0.7 mu 0.3"), "kt must be >= 0");
   EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 kn 2e6 kt 2e6 e 0.7 mu -0.1"), "mu must be >= 0");
   EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 " + kGood + " cohesion -5"), "cohesion must be >= 0");
-  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 E_mod -1 nu 0.25 e 0.7 mu 0.3"), "E_mod must be >= 0");
+  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 E_mod -1 nu 0.25 e 0.7 mu 0.3"), "pair_coeff hertz/sjkr 1 1: E_mod must be > 0, got -1");
 }
 
 TEST(PairErrors, PoissonRatioOutOfRange)
@@ -49,12 +47,12 @@ TEST(PairErrors, PoissonRatioOutOfRange)
 
 TEST(PairErrors, UnknownKeywordsAndMissingValues)
 {
-  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 " + kGood + " stiffness 3"), "Unknown pair_coeff hertz/sjkr keyword: stiffness");
-  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 kn 2e6 kt 2e6 e 0.7 mu"), "Missing value for pair_coeff hertz/sjkr keyword mu");
+  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 " + kGood + " stiffness 3"), "pair_coeff hertz/sjkr 1 1: unknown keyword stiffness");
+  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 kn 2e6 kt 2e6 e 0.7 mu"), "keyword mu has no value");
   EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 kn 2e6 kt 2e6 mu 0.3"), "keyword e is required");
   EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 kn 2e6 e 0.7 mu 0.3"), "keyword kt is required");
   EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 kn 2e6 kt 2e6 E_mod 1e7 nu 0.2 e 0.7 mu 0.3"), "either kn/kt or E_mod/nu");
-  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 kn abc kt 2e6 e 0.7 mu 0.3"), "Expected floating point parameter.*abc");
+  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 kn abc kt 2e6 e 0.7 mu 0.3"), "kn needs a finite number, got abc");
   EXPECT_LAMMPS_ERROR(kBox + "pair_style hertz/sjkr tangential_reduce maybe\n", "Expected boolean parameter.*maybe");
   EXPECT_LAMMPS_ERROR(kBox + "pair_style hertz/sjkr dt_check -1\n", "dt_check fraction must be > 0");
   EXPECT_LAMMPS_ERROR(kBox + "pair_style hertz/sjkr vmax 0\n", "vmax must be > 0");
@@ -67,8 +65,10 @@ TEST(PairErrors, MissingPairAtInitNamesThePair)
   const std::string base = kBox + "pair_style hertz/sjkr\n";
   EXPECT_LAMMPS_ERROR(base + "pair_coeff 1 1 " + kGood + "\npair_coeff 2 2 " + kGood + "\nrun 0\n",
                       "coefficients for type pair 1 2 are not set");
+  // an unset I,I pair stops in Pair::init() before the style is asked (setflag
+  // is the one "is set" flag, so that pair hybrid can map it elsewhere)
   EXPECT_LAMMPS_ERROR(base + "pair_coeff 1 1 " + kGood + "\npair_coeff 1 2 " + kGood + "\nrun 0\n",
-                      "coefficients for type pair 2 2 are not set");
+                      "All pair coeffs are not set");
 }
 
 TEST(PairErrors, FileProblems)
@@ -97,14 +97,14 @@ TEST(PairErrors, FileProblems)
   }
   MPI_Barrier(MPI_COMM_WORLD);
   EXPECT_LAMMPS_ERROR(base + "pair_coeff * * " + dir + "/bad.sjkr bulk NULL\n",
-                      "bad.sjkr types 1 1 \\(bulk bulk\\): e must be in \\(0,1\\], got 1.5");
+                      "bad.sjkr line 2 \\(bulk bulk\\): e must be in \\(0,1\\], got 1.5");
   EXPECT_LAMMPS_ERROR(base + "pair_coeff * * " + dir + "/short.sjkr bulk lube\n",
-                      "Error reading hertz/sjkr file .*short.sjkr.*6/7 parameters");
+                      "short.sjkr line 2: expected 'name_i name_j kn kt e mu C' \\(7 words\\) or keywords, got 6 words");
   MPI_Barrier(MPI_COMM_WORLD);
   if (me == 0) std::system(("rm -rf " + dir).c_str());
   // NULL leaves the type to another pair style; here nothing sets it
   EXPECT_LAMMPS_ERROR(base + "pair_coeff * * " + pot + " bulk NULL\nrun 0\n",
-                      "type pair 1 2 are not set");
+                      "All pair coeffs are not set");
 }
 
 TEST(PairErrors, WrongAtomStyleOrGhostVelocity)
@@ -133,4 +133,78 @@ pair_coeff 1 1 kn 2e6 kt 2e6 e 0.7 mu 0.3
 run 0
 )",
                       "requires ghost atoms store velocity: use 'comm_modify vel yes'");
+}
+
+TEST(PairErrors, KeywordsInAnyOrderEachOnce)
+{
+  // any order, also with * * (not a file named kt)
+  for (const char *types : {"1 1", "* *"}) {
+    granlube_test::Lammps lmp;
+    lmp.cmds(kBox + "pair_style hertz/sjkr\n");
+    lmp.cmd(fmt::format("pair_coeff {} kt 3e6 mu 0.3 kn 2e6 cohesion 5 e 0.7", types));
+    int dim;
+    auto *pair = lmp.get()->force->pair;
+    EXPECT_EQ(((double **) pair->extract("kn", dim))[1][1], 2e6) << types;
+    EXPECT_EQ(((double **) pair->extract("kt", dim))[1][1], 3e6) << types;
+    EXPECT_EQ(((double **) pair->extract("cohesion", dim))[1][1], 5.0) << types;
+  }
+  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 " + kGood + " mu 0.4"),
+                      "pair_coeff hertz/sjkr 1 1: keyword mu given twice");
+  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff * * kt 2e6 e 0.7 mu 0.3"),
+                      "pair_coeff hertz/sjkr \\* \\*: keyword kn is required with kt");
+  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 e 0.7 mu 0.3"),
+                      "keywords kn and kt \\(or E_mod and nu\\) are required");
+}
+
+TEST(PairErrors, NonFiniteAndHexNumbersAreRefused)
+{
+  for (const char *bad : {"nan", "inf", "-inf", "0x10", "1e999"}) {
+    EXPECT_LAMMPS_ERROR(with_coeffs(fmt::format("pair_coeff 1 1 kn {} kt 2e6 e 0.7 mu 0.3", bad)),
+                        fmt::format("kn needs a finite number, got {}", bad));
+    EXPECT_LAMMPS_ERROR(with_coeffs(fmt::format("pair_coeff 1 1 {} cohesion {}", kGood, bad)),
+                        fmt::format("cohesion needs a finite number, got {}", bad));
+    EXPECT_LAMMPS_ERROR(kBox + fmt::format("pair_style hertz/sjkr vmax {}\n", bad),
+                        fmt::format("vmax needs a finite number, got {}", bad));
+    EXPECT_LAMMPS_ERROR(kBox + fmt::format("pair_style hertz/sjkr dt_check {}\n", bad),
+                        fmt::format("dt_check needs a finite number, got {}", bad));
+  }
+  EXPECT_LAMMPS_ERROR(kBox + "pair_style hertz/sjkr coulomb loose\n",
+                      "coulomb must be strict or liggghts, got loose");
+}
+
+TEST(PairErrors, FixAdaptValuesAreChecked)
+{
+  // fix adapt writes the tables through extract(); init_one() checks them
+  for (const char *e : {"0.0", "1.5", "-0.2"}) {
+    EXPECT_LAMMPS_ERROR(kBox + "pair_style hertz/sjkr\npair_coeff * * " + kGood + "\n" +
+                            fmt::format("variable e equal {}\n", e) +
+                            "fix a all adapt 1 pair hertz/sjkr e 1 1 v_e\nrun 1\n",
+                        fmt::format("Pair style hertz/sjkr type pair 1 1: e must be in \\(0,1\\], got {}",
+                                    std::stod(e)));
+  }
+  EXPECT_LAMMPS_ERROR(kBox + "pair_style hertz/sjkr\npair_coeff * * " + kGood +
+                          "\nvariable m equal -1\nfix a all adapt 1 pair hertz/sjkr mu 1 2 v_m\nrun 1\n",
+                      "type pair 1 2: mu must be >= 0, got -1");
+}
+
+// error->one() on the rank that finds the pair: not in the 2-rank run (mpi.two_ranks)
+TEST(SingleRankErrors, SpheresAtTheSamePosition)
+{
+  EXPECT_LAMMPS_ERROR(kBox + "create_atoms 1 single 1 0 0\npair_style hertz/sjkr\npair_coeff * * " +
+                          kGood + "\nrun 0\n",
+                      "Pair style hertz/sjkr: atoms 2 and 3 are at the same position|"
+                      "atoms 3 and 2 are at the same position");
+}
+
+TEST(PairErrors, DestructorAfterTheHistoryFixIsGone)
+{
+  // unfix of the internal fix, then a new pair style: the old one's
+  // destructor must not ask LAMMPS to delete a fix that is not there
+  EXPECT_EQ(granlube_test::error_of(kBox + "pair_style hertz/sjkr\npair_coeff * * " + kGood +
+                                    "\nset type * mass 1.0\nrun 0\nunfix NEIGH_HISTORY_HERTZ_SJKR\n"
+                                    "pair_style zero 1.0\n"),
+            "");
+  EXPECT_EQ(granlube_test::error_of(kBox + "pair_style hertz/sjkr\nunfix NEIGH_HISTORY_HERTZ_SJKR_DUMMY\n"
+                                    "pair_style zero 1.0\n"),
+            "");
 }
