@@ -109,6 +109,58 @@ TEST(ContactMath, MaterialStiffness)
   const double gstar = g / (2.0 * (2.0 - nu));
   EXPECT_NEAR(kt_from_material(y, nu), 8.0 * gstar, 1e-9 * gstar);
   EXPECT_NEAR(restitution_beta(1.0), 0.0, 1e-300);
+  // the unlike-material combination reduces to these for one material
+  EXPECT_NEAR(kn_from_materials(y, nu, y, nu), kn_from_material(y, nu), 1e-9 * y);
+  EXPECT_NEAR(kt_from_materials(y, nu, y, nu), kt_from_material(y, nu), 1e-9 * y);
+}
+
+TEST(ContactMath, UnlikeMaterialsCombineAsLiggghts)
+{
+  // LIGGGHTS (property/global youngsModulus, poissonsRatio):
+  //   Y* = 1/((1-nu_i^2)/Y_i + (1-nu_j^2)/Y_j), G* = 1/(2(2-nu_i)(1+nu_i)/Y_i + 2(2-nu_j)(1+nu_j)/Y_j)
+  //   kn = 4/3 Y*, kt = 8 G*
+  // glass (Y 6.3e7, nu 0.25) against rubber-like (Y 1.1e7, nu 0.4), by hand:
+  //   1/Y* = 0.9375/6.3e7 + 0.84/1.1e7 = 9.124459e-8  ->  kn = 1.4612739e7
+  //   1/G* = 4.375/6.3e7 + 4.48/1.1e7  = 4.767100e-7  ->  kt = 1.6781439e7
+  EXPECT_NEAR(kn_from_materials(6.3e7, 0.25, 1.1e7, 0.4), 1.4612739e7, 1.0);
+  EXPECT_NEAR(kt_from_materials(6.3e7, 0.25, 1.1e7, 0.4), 1.6781439e7, 1.0);
+  // symmetric in the two materials
+  EXPECT_EQ(kn_from_materials(6.3e7, 0.25, 1.1e7, 0.4), kn_from_materials(1.1e7, 0.4, 6.3e7, 0.25));
+  EXPECT_EQ(kt_from_materials(6.3e7, 0.25, 1.1e7, 0.4), kt_from_materials(1.1e7, 0.4, 6.3e7, 0.25));
+}
+
+TEST(ContactMath, CoulombModesDifferOnlyInTheDampedStickForce)
+{
+  // a fresh contact (xi = 0) with a fast tangential velocity: elastic part 0,
+  // damping gamma_t |v_t| above mu F_n
+  const double mu = 0.1, e = 0.3;
+  const auto c = make_pair_constants(7.1e6, 9.1e6, e, mu, 0.0);
+  ContactInput in = head_on(0.5, 0.05, 2e-3, 0.0, 4e-4);
+  in.vr[1] = 50.0;
+  const double a = std::sqrt(effective_radius(0.5, 0.05) * 2e-3);
+  const double beta = std::log(e) / std::sqrt(std::log(e) * std::log(e) + pi * pi);
+  const double gamma_t = 2.0 * std::sqrt(5.0 / 6.0) * std::fabs(beta) * std::sqrt(9.1e6 * a * 4e-4);
+  ContactOutput strict{}, liggghts{};
+  double h1[3] = {0, 0, 0}, h2[3] = {0, 0, 0};
+  hertz_sjkr_contact(c, in, h1, 1e-5, false, false, true, strict);
+  hertz_sjkr_contact(c, in, h2, 1e-5, false, false, false, liggghts);
+  ASSERT_GT(gamma_t * 50.0, 2.0 * mu * strict.fn_ref);
+  EXPECT_FALSE(strict.sliding);
+  EXPECT_FALSE(liggghts.sliding);
+  EXPECT_NEAR(-strict.ft[1], mu * strict.fn_ref, 1e-12 * strict.fn_ref);
+  EXPECT_NEAR(-liggghts.ft[1], gamma_t * 50.0, 1e-12 * gamma_t * 50.0);
+  // the normal force does not depend on the mode
+  EXPECT_EQ(strict.fn_total, liggghts.fn_total);
+
+  // sliding (elastic part beyond the limit): the same force in both modes
+  double s1[3] = {0, 1.0, 0}, s2[3] = {0, 1.0, 0};
+  hertz_sjkr_contact(c, in, s1, 1e-5, true, false, true, strict);
+  hertz_sjkr_contact(c, in, s2, 1e-5, true, false, false, liggghts);
+  EXPECT_TRUE(strict.sliding);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(strict.ft[k], liggghts.ft[k]);
+    EXPECT_EQ(s1[k], s2[k]);
+  }
 }
 
 TEST(ContactMath, RestitutionIndependentOfSpeedAndSize)

@@ -84,6 +84,15 @@ constexpr int kSteps = 300;
 // is far below the 1e-3..1e-7 a lost history or an asymmetric force produces
 constexpr double kRoundoff = 1e-9;
 
+// what a read_restart session must repeat of mixture()
+const std::string kRestartFixes = R"(
+comm_modify vel yes
+neighbor 0.05 bin
+fix 1 all nve/sphere
+fix g all gravity 1.0 vector 0 0 -1
+fix w all wall/reflect zlo EDGE
+)";
+
 }    // namespace
 
 TEST(PairConsistency, NewtonOnEqualsNewtonOff)
@@ -120,25 +129,20 @@ TEST(PairConsistency, RestartSplitEqualsContinuousRun)
     whole = lmp.gather("xu");
   }
   {
-    // a session that redefined the pair style: the history fix ID must not change
+    // a session that replaced the pair style by another and back: the new
+    // instance's history fix ID must be the one a fresh session looks for
     Lammps lmp;
-    lmp.cmds(mixture("on", "pair_style hertz/sjkr\n" + kElasticPair));
+    lmp.cmds(mixture("on", "pair_style hertz/sjkr\npair_style zero 1.0\npair_coeff * *\n" +
+                               kElasticPair));
     lmp.cmd(fmt::format("run {}", kSteps));
     lmp.cmd("write_restart " + dir + "/half.restart");
     lmp.cmd("write_data " + dir + "/half.data pair ij");
   }
-  const std::string fixes = R"(
-comm_modify vel yes
-neighbor 0.05 bin
-fix 1 all nve/sphere
-fix g all gravity 1.0 vector 0 0 -1
-fix w all wall/reflect zlo EDGE
-)";
   {
     Lammps lmp;
     lmp.cmds("atom_modify map array\n");
     lmp.cmd("read_restart " + dir + "/half.restart");
-    lmp.cmds(fixes);
+    lmp.cmds(kRestartFixes);
     lmp.cmd(fmt::format("run {}", kSteps));
     split = lmp.gather("xu");
   }
@@ -147,7 +151,7 @@ fix w all wall/reflect zlo EDGE
     lmp.cmds("units lj\natom_style sphere\natom_modify map array\nboundary p p f\n");
     lmp.cmds("pair_style hertz/sjkr dt_check no\n");
     lmp.cmd("read_data " + dir + "/half.data");
-    lmp.cmds(fixes + "timestep 2e-5\n");
+    lmp.cmds(kRestartFixes + "timestep 2e-5\n");
     lmp.cmd(fmt::format("run {}", kSteps));
     lost = lmp.gather("xu");
   }
@@ -157,6 +161,56 @@ fix w all wall/reflect zlo EDGE
   // the data file restarts every contact with zero tangential displacement
   EXPECT_GT(dev_data, 100 * kRoundoff);
   std::cerr << "restart split deviation " << dev_restart << ", via data file " << dev_data << "\n";
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (me == 0) std::system(("rm -rf " + dir).c_str());
+}
+
+// Every way of writing a restart file during or between runs writes the
+// current contact history, on 1 and 2 ranks (mpi.two_ranks): the restart
+// command at the end of a step, write_restart from run every (atoms migrated
+// after post_run()) and write_restart between runs. e = 1 as above, so that a
+// run continued from any of them equals the continuous run to round-off.
+TEST(PairConsistency, RestartsWrittenDuringRunsCarryTheHistory)
+{
+  const std::string dir = granlube_test::shared_tempdir();
+  auto positions = [](Lammps &lmp) { return lmp.gather("xu"); };
+  std::map<long, std::vector<double>> plain, every, periodic, between;
+  {
+    Lammps lmp;
+    lmp.cmds(mixture("on", kElasticPair));
+    lmp.cmd(fmt::format("run {} every {} \"print hi\"", 2 * kSteps, kSteps / 3));
+    plain = positions(lmp);
+  }
+  {
+    // writing must not disturb the run, and the file must hold the current history
+    Lammps lmp;
+    lmp.cmds(mixture("on", kElasticPair));
+    lmp.cmd("restart " + std::to_string(kSteps) + " " + dir + "/periodic.*.restart");
+    lmp.cmd(fmt::format("run {} every {} \"write_restart {}/every.*.restart\"", kSteps, kSteps / 3,
+                        dir));
+    lmp.cmd("write_restart " + dir + "/between.restart");
+    lmp.cmd(fmt::format("run {} every {} \"write_restart {}/every.*.restart\"", kSteps, kSteps / 3,
+                        dir));
+    every = positions(lmp);
+  }
+  EXPECT_LT(granlube_test::max_abs_diff(plain, every), kRoundoff) << "write_restart changed the run";
+  // from step 200 (run every), from step 300 (restart command), between runs
+  const struct {
+    std::string file;
+    int steps;
+  } starts[] = {{"every.200.restart", 2 * kSteps - 200},
+                {fmt::format("periodic.{}.restart", kSteps), kSteps},
+                {"between.restart", kSteps}};
+  for (const auto &start : starts) {
+    Lammps lmp;
+    lmp.cmds("atom_modify map array\n");
+    lmp.cmd("read_restart " + dir + "/" + start.file);
+    lmp.cmds(kRestartFixes);
+    lmp.cmd(fmt::format("run {}", start.steps));
+    EXPECT_LT(granlube_test::max_abs_diff(plain, positions(lmp)), kRoundoff) << start.file;
+  }
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   MPI_Barrier(MPI_COMM_WORLD);

@@ -3,11 +3,15 @@
 #include "lammps_fixture.h"
 
 #include "contact_hertz_sjkr.h"
+#include "fix_neigh_history.h"
 #include "force.h"
+#include "neigh_list.h"
 #include "pair.h"
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <iostream>
 
 using granlube_test::Lammps;
 namespace gc = granlube::contact;
@@ -46,10 +50,11 @@ const Sphere kBulk{1, 1.0, 1.0};
 const Sphere kLube{2, 0.1, kLubeMass};
 
 // measured e of a head-on collision in LAMMPS at impact speed v0
-double measured_restitution(const Sphere &a, const Sphere &b, double v0)
+double measured_restitution(const Sphere &a, const Sphere &b, double v0,
+                            const std::string &setup = two_type_setup())
 {
   Lammps lmp;
-  lmp.cmds(two_type_setup());
+  lmp.cmds(setup);
   const double gap = 0.01 * std::min(a.d, b.d);
   const double xb = 0.5 * (a.d + b.d) + gap;
   lmp.cmds(fmt::format(R"(
@@ -83,6 +88,90 @@ set atom * diameter 1.0 mass 1.0
 set atom 1 vx 0.5 vy 0.4 omega 0 0 20
 set atom 2 vx -0.5
 )";
+
+int nprocs()
+{
+  int n;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+// the two-type setup with e = 1 for every pair
+std::string elastic_setup()
+{
+  std::string s = two_type_setup();
+  for (const char *e : {"e 0.7", "e 0.3", "e 0.05"}) s.replace(s.find(e), strlen(e), "e 1.0");
+  return s;
+}
+
+// single() of atoms with IDs i, j and the stored tangential displacement as
+// seen from i (one rank)
+struct Probe {
+  bool touching = false;
+  double fn = 0.0, ft = 0.0, delta = 0.0, r = 0.0;
+  double dx[3] = {}, xi[3] = {}, svector[18] = {};
+};
+
+Probe probe(Lammps &lmp, long id_i, long id_j)
+{
+  auto *atom = lmp.get()->atom;
+  auto *pair = lmp.get()->force->pair;
+  const int i = atom->map(id_i), j = atom->map(id_j);
+  Probe p;
+  double rsq = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    p.dx[k] = atom->x[i][k] - atom->x[j][k];
+    rsq += p.dx[k] * p.dx[k];
+  }
+  p.r = std::sqrt(rsq);
+  double fforce = 0.0;
+  pair->single(i, j, atom->type[i], atom->type[j], rsq, 1.0, 1.0, fforce);
+  for (int k = 0; k < 18; ++k) p.svector[k] = pair->svector[k];
+  p.touching = p.r < atom->radius[i] + atom->radius[j];
+  p.fn = fforce * p.r;
+  p.ft = pair->svector[3];
+  p.delta = pair->svector[13];
+  // the history is stored under whichever of the two holds the pair
+  auto *history = dynamic_cast<LAMMPS_NS::FixNeighHistory *>(
+      lmp.get()->modify->get_fix_by_id("NEIGH_HISTORY_HERTZ_SJKR"));
+  auto *list = pair->list;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int a = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[a]; ++jj) {
+      const int b = list->firstneigh[a][jj] & NEIGHMASK;
+      if ((a == i && b == j) || (a == j && b == i)) {
+        const double sign = (a == i) ? 1.0 : -1.0;
+        for (int k = 0; k < 3; ++k) p.xi[k] = sign * history->firstvalue[a][3 * jj + k];
+      }
+    }
+  }
+  return p;
+}
+
+// the log of commands run after a 2-type box of -5..5 (rank 0; "" on others)
+std::string log_of(const std::string &commands)
+{
+  const std::string dir = granlube_test::shared_tempdir();
+  const std::string name = dir + "/log.lammps";
+  {
+    Lammps lmp(MPI_COMM_WORLD, name);
+    lmp.cmds(R"(
+units lj
+atom_style sphere
+comm_modify vel yes
+region box block -5 5 -5 5 -5 5
+create_box 2 box
+)" + commands);
+  }
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (me != 0) return "";
+  std::ifstream in(name);
+  std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::system(("rm -rf " + dir).c_str());
+  return log;
+}
 
 }    // namespace
 
@@ -245,26 +334,93 @@ run 0
   EXPECT_NEAR(lmp.eval("c_p[5]") * vol, -0.3 * fz, 1e-10 * std::fabs(fn));
 }
 
-TEST(PairHertzSJKR, FrictionNeverExceedsCoulombInObliqueImpact)
+TEST(PairHertzSJKR, SlidingContactKeepsItsDisplacementOnTheCoulombLimit)
 {
-  // a spinning bulk sphere grazing another: the tangential force from single()
-  // (compute pair/local p4 = |F_t|) stays within mu |F_n| at every step
+  // A spinning bulk sphere grazing another, e = 1 (no damping, so the normal
+  // force is the same in the pair loop and in single() afterwards). Step by
+  // step: while sticking kt a |xi| < mu F_n; while sliding the loop rescales
+  // xi to kt a |xi| = mu F_n exactly. Both phases must occur.
+  if (nprocs() > 1) GTEST_SKIP() << "reads one rank's neighbor list";
   Lammps lmp;
-  lmp.cmds(two_type_setup());
-  lmp.cmds(kGrazingSpinningImpact);
+  lmp.cmds(elastic_setup());
+  // head on with a small tangential velocity: sticks first, slides as the
+  // normal force (and the Coulomb limit) falls towards the end of the contact
   lmp.cmds(R"(
-compute pl all pair/local force p4
-compute fn all reduce max c_pl[1] inputs local
-compute ft all reduce max c_pl[2] inputs local
-variable ratio equal c_ft/(abs(c_fn)+1e-300)
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1.001 0 0
+set atom * diameter 1.0 mass 1.0
+set atom 1 vx 0.5 vy 0.2
+set atom 2 vx -0.5
 fix 1 all nve/sphere
-fix check all halt 1 v_ratio > 0.3000000001 error hard
 timestep 2e-6
-run 10000
+run 0
 )");
-  // the contact happened and friction slowed the spin
-  EXPECT_LT(lmp.gather("omega")[1][2], 19.0);
-  EXPECT_GT(lmp.eval("x[2]-x[1]"), 1.0);
+  const double mu = 0.3, reff = 0.25;
+  int sticking = 0, sliding = 0;
+  for (int step = 0; step < 5000; ++step) {
+    lmp.cmd("run 1 pre no post no");
+    const Probe p = probe(lmp, 1, 2);
+    if (!p.touching) continue;
+    const double kta = kKt * std::sqrt(reff * p.delta);
+    const double limit = mu * std::fabs(p.fn);
+    const double elastic = kta * std::sqrt(p.xi[0] * p.xi[0] + p.xi[1] * p.xi[1] + p.xi[2] * p.xi[2]);
+    ASSERT_LE(elastic, limit * (1.0 + 1e-12)) << "step " << step;
+    if (elastic > limit * (1.0 - 1e-12)) {
+      sliding++;
+      EXPECT_NEAR(p.ft, limit, 1e-12 * limit) << "step " << step;
+    } else {
+      sticking++;
+      EXPECT_NEAR(p.ft, elastic, 1e-12 * limit) << "step " << step;
+    }
+  }
+  std::cerr << sticking << " sticking and " << sliding << " sliding steps\n";
+  EXPECT_GT(sticking, 10);
+  EXPECT_GT(sliding, 10);
+  EXPECT_GT(lmp.eval("x[2]-x[1]"), 1.0) << "the contact has not ended";
+}
+
+TEST(PairHertzSJKR, SingleEqualsThePairLoopSticking_AndSliding)
+{
+  // after some steps of a damped sliding contact, run 0 recomputes the forces
+  // without advancing the history, as single() does: F_t of both must agree,
+  // asked as (i,j) or (j,i) (the history is stored under one of them only)
+  if (nprocs() > 1) GTEST_SKIP() << "calls single() with local indices";
+  for (double vy : {1e-3, 2.0}) {
+    Lammps lmp;
+    lmp.cmds(two_type_setup());
+    lmp.cmds(fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0.998 0 0
+set atom * diameter 1.0 mass 1.0
+set atom 2 vy {}
+fix 1 all nve/sphere
+timestep 1e-6
+run 1000
+run 0
+)",
+                         vy));
+    const auto f = lmp.gather("f");
+    for (const auto &[i, j] : {std::pair<long, long>{1, 2}, {2, 1}}) {
+      const Probe p = probe(lmp, i, j);
+      ASSERT_TRUE(p.touching);
+      double ft_loop[3], fn_dot = 0.0;
+      for (int k = 0; k < 3; ++k) fn_dot += f.at(i)[k] * p.dx[k] / p.r;
+      for (int k = 0; k < 3; ++k) ft_loop[k] = f.at(i)[k] - fn_dot * p.dx[k] / p.r;
+      EXPECT_NEAR(p.fn, fn_dot, 1e-12 * std::fabs(fn_dot)) << i << " " << j;
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(p.svector[k], ft_loop[k], 1e-12 * std::fabs(fn_dot)) << i << " " << j << " vy " << vy;
+      // the layout of pair granular: |F_t|, no rolling or twisting, x_i - x_j
+      EXPECT_NEAR(p.svector[3], std::hypot(ft_loop[0], ft_loop[1], ft_loop[2]), 1e-12 * std::fabs(fn_dot));
+      for (int k = 4; k < 9; ++k) EXPECT_EQ(p.svector[k], 0.0);
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(p.svector[9 + k], p.dx[k]);
+      EXPECT_NEAR(p.svector[13], 1.0 - p.r, 1e-15);
+      const double limit = 0.3 * std::fabs(fn_dot);
+      if (vy < 0.01)
+        EXPECT_LT(p.svector[3], 0.5 * limit) << "expected a sticking contact";
+      else
+        EXPECT_NEAR(p.svector[3], limit, 1e-12 * limit) << "expected a sliding contact";
+    }
+  }
 }
 
 TEST(PairHertzSJKR, NewContactStartsWithoutTangentialHistory)
@@ -352,16 +508,7 @@ timestep 1e-5
 
 TEST(PairHertzSJKR, TimestepCheckWarnsNamingThePair)
 {
-  const std::string dir = granlube_test::shared_tempdir();
-  const std::string name = dir + "/log.lammps";
-  {
-    Lammps lmp(MPI_COMM_WORLD, name);
-    lmp.cmds(R"(
-units lj
-atom_style sphere
-comm_modify vel yes
-region box block -5 5 -5 5 -5 5
-create_box 2 box
+  const std::string log = log_of(R"(
 create_atoms 1 single 0 0 0
 create_atoms 2 single 2 0 0
 set type 1 diameter 1.0 mass 1.0
@@ -373,13 +520,7 @@ pair_coeff 2 2 kn 2e6 kt 2e6 e 0.05 mu 0.01
 timestep 5e-4
 run 0
 )");
-  }
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  if (me != 0) return;    // rank 0 writes the log
-  std::ifstream in(name);
-  std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::system(("rm -rf " + dir).c_str());
+  if (log.empty()) return;    // rank 0 writes the log
   // lube-lube t_H ~ 6.9e-4 and bulk-lube ~ 8e-4 exceed 5e-4/0.2; bulk-bulk ~ 9.7e-3 does not
   EXPECT_NE(log.find("of type pair 2 2"), std::string::npos) << log;
   EXPECT_NE(log.find("of type pair 1 2"), std::string::npos);
@@ -480,4 +621,110 @@ run 1
     for (int k = 0; k < 3; ++k)
       EXPECT_NEAR(scaled[k], factor * free[k], 1e-12 * std::fabs(free[0])) << "lj " << factor;
   }
+}
+
+TEST(PairHertzSJKR, HybridWithTableAndNullLeavesTypesToTheOtherStyle)
+{
+  // the documented form: NULL leaves type 2 (and so 1-2, 2-2) to another style
+  std::string setup = two_type_setup();
+  setup = setup.substr(0, setup.find("pair_style"));
+  setup += "pair_style hybrid gran/hertz/history 7.1e6 NULL 50 NULL 0.5 0 hertz/sjkr dt_check no\n"
+           "pair_coeff 2 2 gran/hertz/history\n"
+           "pair_coeff 1 2 gran/hertz/history\n"
+           "pair_coeff * * hertz/sjkr " +
+      granlube_test::potentials_dir() + "/paper_table2.sjkr bulk NULL\nneighbor 0.05 bin\n";
+  // the table's bulk-bulk e = 0.7, as with the plain style, to round-off
+  const double hybrid = measured_restitution(kBulk, kBulk, 0.2, setup);
+  const double plain = measured_restitution(kBulk, kBulk, 0.2);
+  EXPECT_NEAR(hybrid, plain, 1e-12);
+  EXPECT_NEAR(hybrid, 0.7, 0.007);
+  // the lubricant pairs are gran/hertz/history's: a different restitution
+  const double lube = measured_restitution(kBulk, kLube, 0.2, setup);
+  EXPECT_GT(std::fabs(lube - measured_restitution(kBulk, kLube, 0.2)), 0.01);
+}
+
+TEST(PairHertzSJKR, CoulombStrictCapsTheDampedStickForce_LiggghtsDoesNot)
+{
+  // a fresh contact (no displacement yet) sliding fast: in setup the history
+  // is not advanced, so the tangential force is damping alone, gamma_t |v_t|,
+  // far above mu F_n. strict caps it at mu F_n; liggghts (LIGGGHTS 3.x) tests
+  // only the elastic part (zero) against the limit and keeps it.
+  const double ri = 0.5, rj = 0.05, delta = 0.002, vt = 50.0, mu = 0.1, e = 0.3;
+  const double reff = ri * rj / (ri + rj), meff = kLubeMass / (1.0 + kLubeMass);
+  const double a = std::sqrt(reff * delta);
+  const double beta = std::log(e) / std::sqrt(std::log(e) * std::log(e) + M_PI * M_PI);
+  const double gamma_t = 2.0 * std::sqrt(5.0 / 6.0) * std::fabs(beta) * std::sqrt(kKt * a * meff);
+  for (const char *mode : {"", "strict", "liggghts"}) {
+    Lammps lmp;
+    lmp.cmds(two_type_setup());
+    if (*mode) lmp.cmd(fmt::format("pair_style hertz/sjkr dt_check no coulomb {}", mode));
+    lmp.cmds(fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 2 single {} 0 0
+set atom 1 diameter 1.0 mass 1.0
+set atom 2 diameter 0.1 mass {}
+set atom 2 vy {}
+run 0
+)",
+                         ri + rj - delta, kLubeMass, vt));
+    const auto f = lmp.gather("f")[2];
+    const double fn = f[0], ft = std::hypot(f[1], f[2]);
+    ASSERT_GT(gamma_t * vt, 2.0 * mu * fn);    // the damping alone exceeds the limit
+    if (std::string(mode) == "liggghts")
+      EXPECT_NEAR(ft, gamma_t * vt, 1e-12 * gamma_t * vt);
+    else
+      EXPECT_NEAR(ft, mu * fn, 1e-12 * fn) << "coulomb '" << mode << "' (default strict)";
+  }
+}
+
+TEST(PairHertzSJKR, FrozenPartnerOfComparableMassCountsAsInfinitelyHeavy)
+{
+  // a bulk sphere hits a frozen bulk sphere of the same mass: e = 0.7 needs
+  // m* = m (the damping with m* = m/2 of two free spheres gives a larger e)
+  Lammps lmp;
+  lmp.cmds(two_type_setup());
+  const double v0 = 0.5, gap = 0.01;
+  lmp.cmds(fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single {} 0 0
+set atom * diameter 1.0 mass 1.0
+set atom 2 vx {}
+group wall id 1
+group ball id 2
+fix freeze wall freeze
+fix 1 ball nve/sphere
+)",
+                       1.0 + gap, -v0));
+  const double th = gc::hertz_contact_time(1.0, 0.25, kKn, v0);
+  const double dt = th / 2000.0;
+  lmp.cmd(fmt::format("timestep {}", dt));
+  lmp.cmd(fmt::format("run {}", (int) ((gap / v0 + 2.0 * th) / dt) + 10));
+  EXPECT_GT(lmp.eval("x[2]-x[1]"), 1.0) << "still in contact";
+  EXPECT_NEAR(lmp.eval("vx[2]") / v0, 0.7, 0.007);
+  EXPECT_EQ(lmp.eval("vx[1]"), 0.0);
+}
+
+TEST(PairHertzSJKR, TimestepCheckTakesEachTypesShortestContactOnAnyRanks)
+{
+  // type 2 has a small heavy sphere and a larger light one, far apart (on 2
+  // ranks, on different ranks): the light one has the shorter contact time
+  // (smaller m^2/R). Pairing the smallest radius with the smallest mass
+  // would give a time of neither sphere.
+  const std::string log = log_of(R"(
+create_atoms 1 single -3 0 0
+create_atoms 2 single -4 0 0
+create_atoms 2 single 4 0 0
+set atom 1 diameter 1.0 mass 1.0
+set atom 2 diameter 0.1 mass 1e-2
+set atom 3 diameter 0.12 mass 1e-4
+pair_style hertz/sjkr dt_check 0.2 vmax 1.0
+pair_coeff * * kn 2e6 kt 2e6 e 0.7 mu 0.3
+timestep 5e-4
+run 0
+)");
+  if (log.empty()) return;    // rank 0 writes the log
+  // atom 3 with itself: m* = 5e-5, R* = 0.03, Y* = 1.5e6
+  const double t22 = 2.87 * std::pow(5e-5 * 5e-5 / (0.03 * 1.5e6 * 1.5e6), 0.2);
+  EXPECT_NE(log.find(fmt::format("Hertz contact time {:.6g} of type pair 2 2", t22)), std::string::npos)
+      << "expected t_H " << t22 << " in\n" << log;
 }

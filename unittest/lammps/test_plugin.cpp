@@ -41,7 +41,12 @@ TEST(Plugin, RegistersAllStyles)
   auto *force = lmp.get()->force;
   auto *modify = lmp.get()->modify;
   EXPECT_EQ(force->pair_map->count("hertz/sjkr"), 1U);
+  // the pinned LAMMPS has OPENMP, so CMake builds the /omp variant by default
+  EXPECT_EQ(force->pair_map->count("hertz/sjkr/omp"),
+            LAMMPS_NS::LAMMPS::is_installed_pkg("OPENMP") ? 1U : 0U);
   EXPECT_EQ(modify->compute_map->count("coverage/atom"), 1U);
   EXPECT_EQ(modify->compute_map->count("contact/types"), 1U);
+  EXPECT_EQ(modify->compute_map->count("contact/types/atom"), 1U);
+  EXPECT_EQ(modify->fix_map->count("NEIGH_HISTORY/HERTZ_SJKR"), 1U);
   lmp.cmd("plugin list");
 }
