@@ -52,7 +52,7 @@ Collision collide(const PairConstants &c, double ri, double rj, double mi, doubl
   ContactOutput out{};
   auto force = [&](double dist, double vel) {
     ContactInput in = head_on(ri, rj, ri + rj - dist, vel, meff);
-    hertz_sjkr_contact(c, in, history, dt, true, false, out);
+    hertz_sjkr_contact(c, in, history, dt, true, false, true, out);
     return out.fn_total;
   };
   double f = 0.0;
@@ -109,6 +109,58 @@ TEST(ContactMath, MaterialStiffness)
   const double gstar = g / (2.0 * (2.0 - nu));
   EXPECT_NEAR(kt_from_material(y, nu), 8.0 * gstar, 1e-9 * gstar);
   EXPECT_NEAR(restitution_beta(1.0), 0.0, 1e-300);
+  // the unlike-material combination reduces to these for one material
+  EXPECT_NEAR(kn_from_materials(y, nu, y, nu), kn_from_material(y, nu), 1e-9 * y);
+  EXPECT_NEAR(kt_from_materials(y, nu, y, nu), kt_from_material(y, nu), 1e-9 * y);
+}
+
+TEST(ContactMath, UnlikeMaterialsCombineAsLiggghts)
+{
+  // LIGGGHTS (property/global youngsModulus, poissonsRatio):
+  //   Y* = 1/((1-nu_i^2)/Y_i + (1-nu_j^2)/Y_j), G* = 1/(2(2-nu_i)(1+nu_i)/Y_i + 2(2-nu_j)(1+nu_j)/Y_j)
+  //   kn = 4/3 Y*, kt = 8 G*
+  // glass (Y 6.3e7, nu 0.25) against rubber-like (Y 1.1e7, nu 0.4), by hand:
+  //   1/Y* = 0.9375/6.3e7 + 0.84/1.1e7 = 9.124459e-8  ->  kn = 1.4612739e7
+  //   1/G* = 4.375/6.3e7 + 4.48/1.1e7  = 4.767100e-7  ->  kt = 1.6781439e7
+  EXPECT_NEAR(kn_from_materials(6.3e7, 0.25, 1.1e7, 0.4), 1.4612739e7, 1.0);
+  EXPECT_NEAR(kt_from_materials(6.3e7, 0.25, 1.1e7, 0.4), 1.6781439e7, 1.0);
+  // symmetric in the two materials
+  EXPECT_EQ(kn_from_materials(6.3e7, 0.25, 1.1e7, 0.4), kn_from_materials(1.1e7, 0.4, 6.3e7, 0.25));
+  EXPECT_EQ(kt_from_materials(6.3e7, 0.25, 1.1e7, 0.4), kt_from_materials(1.1e7, 0.4, 6.3e7, 0.25));
+}
+
+TEST(ContactMath, CoulombModesDifferOnlyInTheDampedStickForce)
+{
+  // a fresh contact (xi = 0) with a fast tangential velocity: elastic part 0,
+  // damping gamma_t |v_t| above mu F_n
+  const double mu = 0.1, e = 0.3;
+  const auto c = make_pair_constants(7.1e6, 9.1e6, e, mu, 0.0);
+  ContactInput in = head_on(0.5, 0.05, 2e-3, 0.0, 4e-4);
+  in.vr[1] = 50.0;
+  const double a = std::sqrt(effective_radius(0.5, 0.05) * 2e-3);
+  const double beta = std::log(e) / std::sqrt(std::log(e) * std::log(e) + pi * pi);
+  const double gamma_t = 2.0 * std::sqrt(5.0 / 6.0) * std::fabs(beta) * std::sqrt(9.1e6 * a * 4e-4);
+  ContactOutput strict{}, liggghts{};
+  double h1[3] = {0, 0, 0}, h2[3] = {0, 0, 0};
+  hertz_sjkr_contact(c, in, h1, 1e-5, false, false, true, strict);
+  hertz_sjkr_contact(c, in, h2, 1e-5, false, false, false, liggghts);
+  ASSERT_GT(gamma_t * 50.0, 2.0 * mu * strict.fn_ref);
+  EXPECT_FALSE(strict.sliding);
+  EXPECT_FALSE(liggghts.sliding);
+  EXPECT_NEAR(-strict.ft[1], mu * strict.fn_ref, 1e-12 * strict.fn_ref);
+  EXPECT_NEAR(-liggghts.ft[1], gamma_t * 50.0, 1e-12 * gamma_t * 50.0);
+  // the normal force does not depend on the mode
+  EXPECT_EQ(strict.fn_total, liggghts.fn_total);
+
+  // sliding (elastic part beyond the limit): the same force in both modes
+  double s1[3] = {0, 1.0, 0}, s2[3] = {0, 1.0, 0};
+  hertz_sjkr_contact(c, in, s1, 1e-5, true, false, true, strict);
+  hertz_sjkr_contact(c, in, s2, 1e-5, true, false, false, liggghts);
+  EXPECT_TRUE(strict.sliding);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(strict.ft[k], liggghts.ft[k]);
+    EXPECT_EQ(s1[k], s2[k]);
+  }
 }
 
 TEST(ContactMath, RestitutionIndependentOfSpeedAndSize)
@@ -163,13 +215,13 @@ TEST(ContactMath, CohesionBalancesWeightAtPredictedOverlap)
   EXPECT_NEAR(delta / reff, std::pow(2.0 * pi * cval / kn, 2), 0.05 * delta / reff);
   double history[3] = {0, 0, 0};
   ContactOutput out{};
-  hertz_sjkr_contact(c, head_on(ri, rj, delta, 0.0, 1e-3), history, 1e-5, true, false, out);
+  hertz_sjkr_contact(c, head_on(ri, rj, delta, 0.0, 1e-3), history, 1e-5, true, false, true, out);
   EXPECT_NEAR(out.fn_total, weight, 1e-9 * kn * reff * reff);
   EXPECT_GT(out.f_coh, 0.0);
 
   // the same contact without cohesion has no attraction at all
   const auto dry = make_pair_constants(kn, kn, 0.3, 0.1, 0.0);
-  hertz_sjkr_contact(dry, head_on(ri, rj, delta, 0.0, 1e-3), history, 1e-5, true, false, out);
+  hertz_sjkr_contact(dry, head_on(ri, rj, delta, 0.0, 1e-3), history, 1e-5, true, false, true, out);
   EXPECT_EQ(out.f_coh, 0.0);
   // delta goes through r = ri + rj - delta and back: relative round-off ~ eps R/delta
   EXPECT_NEAR(out.fn_total, kn * std::sqrt(reff * delta) * delta, 1e-12 * out.fn_total);
@@ -186,7 +238,7 @@ TEST(ContactMath, CoulombLimitAndStick)
   const double dt = 1e-5;
   bool slipped = false;
   for (int step = 0; step < 2000; ++step) {
-    hertz_sjkr_contact(c, in, history, dt, true, false, out);
+    hertz_sjkr_contact(c, in, history, dt, true, false, true, out);
     const double ft = std::sqrt(out.ft[0] * out.ft[0] + out.ft[1] * out.ft[1] + out.ft[2] * out.ft[2]);
     ASSERT_LE(ft, mu * std::fabs(out.fn_ref) * (1.0 + 1e-12)) << "step " << step;
     EXPECT_EQ(out.ft[0], 0.0);    // tangential force stays in the tangent plane
@@ -203,7 +255,7 @@ TEST(ContactMath, CoulombLimitAndStick)
   // stick: a small displacement well below the limit gives the elastic + damping force
   double small[3] = {0.0, 1e-7, 0.0};
   in.vr[1] = 0.0;
-  hertz_sjkr_contact(c, in, small, dt, false, false, out);
+  hertz_sjkr_contact(c, in, small, dt, false, false, true, out);
   EXPECT_FALSE(out.sliding);
   const double a = std::sqrt(effective_radius(ri, rj) * 1e-3);
   EXPECT_NEAR(out.ft[1], -c.kt * a * 1e-7, 1e-12);
@@ -216,8 +268,8 @@ TEST(ContactMath, TangentialReduceUsesNetNormalForce)
   ContactInput in = head_on(ri, rj, 2e-4, 0.0, 4e-4);
   double h1[3] = {0.0, 1.0, 0.0}, h2[3] = {0.0, 1.0, 0.0};    // far beyond the limit
   ContactOutput plain{}, reduced{};
-  hertz_sjkr_contact(c, in, h1, 1e-5, false, false, plain);
-  hertz_sjkr_contact(c, in, h2, 1e-5, false, true, reduced);
+  hertz_sjkr_contact(c, in, h1, 1e-5, false, false, true, plain);
+  hertz_sjkr_contact(c, in, h2, 1e-5, false, true, true, reduced);
   EXPECT_NEAR(std::fabs(plain.ft[1]), 0.1 * std::fabs(plain.fn_ref), 1e-12);
   EXPECT_NEAR(std::fabs(reduced.ft[1]), 0.1 * std::fabs(plain.fn_ref - plain.f_coh), 1e-12);
 }
@@ -249,8 +301,8 @@ TEST(ContactMath, SwappingPartnersNegatesForcesExactly)
   double ha[3] = {1e-4, 2e-4, -1e-4}, hb[3] = {-1e-4, -2e-4, 1e-4};
   ContactOutput oa{}, ob{};
   for (int step = 0; step < 50; ++step) {
-    hertz_sjkr_contact(c, a, ha, 1e-5, true, false, oa);
-    hertz_sjkr_contact(c, b, hb, 1e-5, true, false, ob);
+    hertz_sjkr_contact(c, a, ha, 1e-5, true, false, true, oa);
+    hertz_sjkr_contact(c, b, hb, 1e-5, true, false, true, ob);
     for (int k = 0; k < 3; ++k) {
       ASSERT_EQ(oa.f[k], -ob.f[k]);
       ASSERT_EQ(oa.torque_i[k], ob.torque_j[k]);
