@@ -110,7 +110,7 @@ def volumes(ids, kind, S):
 
 # ---------------------------------------------------------------- 1. rain
 def rain(snaps, nbulk, S, rel_edges):
-    ff, land, land_fast, vff, vz_ff, arrive = [], [], [], [], [], []
+    ff, land, land_fast, vff, vz_ff, arrive, low = [], [], [], [], [], [], []
     nrel = len(rel_edges) - 1
     vl_hist = np.zeros(nrel)
     vb_hist = np.zeros(nrel)
@@ -129,6 +129,7 @@ def rain(snaps, nbulk, S, rel_edges):
         top_list.append(box[2, 1])
         free = lube & (z > zb + 1.0)
         ff.append(free.sum() / lube.sum())
+        low.append(z[free].min() - zb if free.any() else float("nan"))
         if free.any():
             vff.append(np.linalg.norm(v[free], axis=1).mean())
             vz_ff.append(-v[free, 2].mean())
@@ -156,6 +157,8 @@ def rain(snaps, nbulk, S, rel_edges):
         zb=float(np.mean(zb_list)),
         free_fall_fraction=float(np.mean(ff)),
         free_fall_fraction_err=float(np.std(ff, ddof=1) / math.sqrt(ns)) if ns > 1 else nan,
+        free_fall_fraction_first=float(ff[0]), free_fall_fraction_last=float(ff[-1]),
+        lowest_rain_first=float(low[0]), lowest_rain_last=float(low[-1]),
         landing_speed=float(np.mean(land)) if land else nan,
         landing_speed_p90=float(np.mean(land_fast)) if land_fast else nan,
         arrival_speed=float(np.mean(arrive)) if arrive else nan,
@@ -362,6 +365,7 @@ def main(argv):
 
     print("== 1. rain (lengths d_p, speeds sqrt(g d_p)) ==")
     keys = ["snapshots", "zb", "cell_top_minus_zb", "free_fall_fraction", "free_fall_fraction_err",
+            "free_fall_fraction_first", "free_fall_fraction_last", "lowest_rain_first", "lowest_rain_last",
             "landing_speed", "landing_speed_p90", "arrival_speed", "free_fall_speed",
             "free_fall_vz_down", "lube_thickness_above", "phi_lube_0.75_2"]
     print("{:>24s} {:>12s} {:>12s}".format("", "old", "new"))
@@ -447,7 +451,8 @@ def main(argv):
             mu_at_old=float(H["mu"][o[0] - 1]) if o else None,
             new_windows=[dict(last=w[0], trend=w[1], se=w[2], mu=w[3], verdict=w[4]) for w in nw],
             mu=[float(x) for x in H["mu"]], v=[float(x) for x in H["v"]])
-        for line in open(os.path.join(d, "log.lammps")):
+        logf = os.path.join(d, "sweep.log")
+        for line in open(logf if os.path.exists(logf) else os.path.join(d, "log.lammps")):
             if line.startswith("in.flow: window of") or line.startswith("WARNING: no steady") \
                     or line.startswith("in.flow: steady after") or line.startswith("WARNING: not steady"):
                 print("    deck log: " + line.rstrip())
@@ -464,10 +469,10 @@ def main(argv):
         with open(a.json, "w") as f:
             json.dump(result, f, indent=1, default=float)
     if a.plot:
-        plot(a.plot, profs, snaps_by)
+        plot(a.plot, profs, snaps_by, result["rain_new"]["lowest_rain_last"])
 
 
-def plot(path, profs, snaps_by):
+def plot(path, profs, snaps_by, lowest_rain):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -482,16 +487,21 @@ def plot(path, profs, snaps_by):
         ax.axhline(0.0, color="k", lw=0.6)
         ax.axhline(1.0, color="gray", lw=0.6, ls="--")
         ax.grid(alpha=0.3)
-    axes[0].set_xscale("symlog", linthresh=1e-3)
+    axes[0].set_xscale("symlog", linthresh=1e-4)
+    axes[0].set_xlim(0, 1.5)
     axes[0].set_xlabel("volume fraction (per 0.25 d_p bin)")
     axes[0].set_ylabel("height above the highest bulk sphere centre, z - z_top,bulk / d_p")
-    axes[0].legend(fontsize=7, loc="upper right")
+    axes[0].legend(fontsize=7, loc="upper left")
+    axes[0].text(1.2e-4, 3.0, "after: no lubricant 1 to {:.1f} d_p above the bulk\n(the rain front at the last snapshot)".format(
+        lowest_rain), fontsize=7, color="tab:blue", bbox=dict(fc="white", ec="none", alpha=0.85))
     axes[1].set_xlabel("mean v_z of the lubricant / sqrt(g d_p)")
-    axes[1].axvline(-0.5, color="tab:blue", lw=0.6, ls="--")
-    axes[1].text(-0.5, 30, " drag terminal\n speed -0.5", fontsize=7, color="tab:blue")
-    axes[1].text(axes[1].get_xlim()[0] if False else -0.2, 1.1, "free-fall zone above", fontsize=7, color="gray")
+    axes[1].axvline(-0.5 * math.cos(math.radians(24.0)), color="tab:blue", lw=0.6, ls="--")
+    axes[1].text(-0.5, 20, "drag terminal v_z\n= -0.5 cos 24", fontsize=7, color="tab:blue", ha="right")
+    axes[1].text(0.02, 0.25, "free-fall zone: > 1 d_p above the highest bulk sphere", fontsize=7,
+                 color="gray", transform=axes[1].get_yaxis_transform())
     axes[1].legend(fontsize=7, loc="upper left")
-    axes[0].set_ylim(-6, 40)
+    top = max(float(np.nanmax(np.where(pr["n_lube"] > 0, pr["rel"], np.nan))) for pr in profs.values())
+    axes[0].set_ylim(-5, top + 1)
     S = snaps_by["new"][2]
     fig.suptitle("Rain before/after: S = {:g}, N_r = 25, C = 4e4, tangential_reduce yes, 100 bulk spheres "
                  "(production snapshots)".format(S), fontsize=10)

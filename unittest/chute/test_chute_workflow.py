@@ -95,7 +95,8 @@ def main(build):
     pub = os.path.join(out, "published")
     p2 = subprocess.run(cmd + ["--cohesion", "1", "0", "--Nr-dry", "0", "--parallel", "2",
                                "--publish", pub], capture_output=True, text=True)
-    check(p2.returncode == 0 and "prepare" not in p2.stdout and " flow" not in p2.stdout,
+    check(p2.returncode == 0 and "prepared in" not in p2.stdout and "flow and production in" not in p2.stdout
+          and "analysis in" not in p2.stdout,
           "a finished run is not repeated, N_r = 0 is not run again without cohesion")
     published = list(csv.DictReader(open(pub + ".csv"))) if os.path.exists(pub + ".csv") else []
     check(len(published) == 2 and os.path.exists(os.path.join(pub, "flow_rate_vs_Nr.png")),
