@@ -172,8 +172,10 @@ def run_params(cfg, args, nr, coh, table_c):
     values = dict(cfg["values"])
     values["Nr"] = repr(nr)
     values["C"] = "0" if not coh else values["C"]
-    with open(args.table, "rb") as f:
-        digest = hashlib.sha256(f.read()).hexdigest()
+    # the table's entries, not its comments or spacing, make the run
+    with open(args.table) as f:
+        entries = [" ".join(line.split("#")[0].split()) for line in f]
+    digest = hashlib.sha256("\n".join(e for e in entries if e).encode()).hexdigest()
     return dict(preset=args.preset, cohesion=coh, np=cfg["np"], C_used=float(values["C"]) if coh and
                 values["C"] != "table" else (table_c if coh else 0.0),
                 table=os.path.abspath(args.table), table_sha256=digest,
