@@ -178,7 +178,8 @@ def profile_plots(plt, outdir, series, title):
     ax.set_xlabel(r"inertial number $I$")
     ax.set_ylabel(r"$\mu = |P_{xz}|/P_{zz}$")
     ax.set_title(title, fontsize=7)
-    ax.legend(fontsize=6)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=6)
     fig.tight_layout()
     path = os.path.join(outdir, "plots", "mu_of_I.png")
     fig.savefig(path)
@@ -214,7 +215,7 @@ def steady_plots(plt, outdir, results, title):
     for ax in axes[1]:
         ax.set_xlabel("block")
     axes[0][0].legend(fontsize=6)
-    fig.suptitle("before production (steady: " + title + ")", fontsize=7)
+    fig.suptitle("block means before production (in the legend: the steady-state verdict)\n" + title, fontsize=7)
     fig.tight_layout()
     path = os.path.join(outdir, "plots", "steady_state.png")
     fig.savefig(path)
@@ -250,7 +251,8 @@ def histogram_plots(plt, outdir, results, title):
     ax.set_xlabel(r"coverage $\sigma$ of a bulk sphere")
     ax.set_ylabel("fraction of bulk spheres")
     ax.set_title(title, fontsize=7)
-    ax.legend(fontsize=6)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=6)
     fig.tight_layout()
     path = os.path.join(outdir, "plots", "sigma_histogram.png")
     fig.savefig(path)
