@@ -177,15 +177,19 @@ def profile_plots(plt, outdir, series, title):
     ax.set_xscale("log")
     ax.set_xlabel(r"inertial number $I$")
     ax.set_ylabel(r"$\mu = |P_{xz}|/P_{zz}$")
+    made.append(finish(plt, fig, ax, title, os.path.join(outdir, "plots", "mu_of_I.png")))
+    return made
+
+
+def finish(plt, fig, ax, title, path):
+    """Title, a legend where there is something to name, and the file."""
     ax.set_title(title, fontsize=7)
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=6)
     fig.tight_layout()
-    path = os.path.join(outdir, "plots", "mu_of_I.png")
     fig.savefig(path)
     plt.close(fig)
-    made.append(path)
-    return made
+    return path
 
 
 def steady_plots(plt, outdir, results, title):
@@ -250,11 +254,4 @@ def histogram_plots(plt, outdir, results, title):
                 label=r"$N_r$ = {:g}, {}".format(r["Nr"], st["label"]))
     ax.set_xlabel(r"coverage $\sigma$ of a bulk sphere")
     ax.set_ylabel("fraction of bulk spheres")
-    ax.set_title(title, fontsize=7)
-    if ax.get_legend_handles_labels()[0]:
-        ax.legend(fontsize=6)
-    fig.tight_layout()
-    path = os.path.join(outdir, "plots", "sigma_histogram.png")
-    fig.savefig(path)
-    plt.close(fig)
-    return [path]
+    return [finish(plt, fig, ax, title, os.path.join(outdir, "plots", "sigma_histogram.png"))]
