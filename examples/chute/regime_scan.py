@@ -129,7 +129,8 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
                                  epilog=__doc__.split("\n\n", 1)[1])
-    ap.add_argument("--preset", default="validation", help="sweep.py preset (default %(default)s)")
+    ap.add_argument("--preset", default="validation", choices=cd.presets(),
+                    help="sweep.py preset (default %(default)s)")
     ap.add_argument("--Nr", type=float, default=100.0, help="the intermediate N_r (default %(default)g)")
     ap.add_argument("--C", type=float, nargs="+", default=[2e4, 4e4, 8e4],
                     help="cohesion energy densities (default %(default)s)")

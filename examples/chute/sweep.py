@@ -329,12 +329,15 @@ def summary(results):
             line += ", {:.2f} +- {:.2f} x N_r = 0".format(*ratio(*q(r), *q(zero)))
         if r["cohesion"] and r["Nr"] in dry:
             line += ", {:.2f} +- {:.2f} x without cohesion".format(*ratio(*q(r), *q(dry[r["Nr"]])))
+        if math.isfinite(r.get("mu_cell", float("nan"))):
+            line += "; friction |P_xz|/P_zz {:.3f} +- {:.3f}".format(r["mu_cell"], r.get("mu_cell_err", float("nan")))
         if r["Nr"] > 0:
             line += "; coverage {:.2f}".format(r["sigma"])
         if r.get("steady") != "yes":
             line += "  [not steady: {}]".format(r.get("steady"))
         lines.append(line)
-    return "flow rate = Qflux_mix, d_p^2 sqrt(g d_p), +- one standard error:\n" + "\n".join(lines)
+    return ("flow rate = Qflux_mix in d_p^2 sqrt(g d_p), +- one standard error; friction = the cell's\n"
+            "effective friction (tan 24 = 0.445 in steady flow, less while it accelerates):\n" + "\n".join(lines))
 
 
 def write_outputs(outdir, results, shared_zero, args):
