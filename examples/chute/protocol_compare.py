@@ -469,10 +469,12 @@ def main(argv):
         with open(a.json, "w") as f:
             json.dump(result, f, indent=1, default=float)
     if a.plot:
-        plot(a.plot, profs, snaps_by, result["rain_new"]["lowest_rain_last"])
+        with open(os.path.join(a.new, "params.json")) as f:
+            rain_speed = float(json.load(f)["deck"]["rain_speed"])
+        plot(a.plot, profs, snaps_by, rain_speed)
 
 
-def plot(path, profs, snaps_by, lowest_rain):
+def plot(path, profs, snaps_by, rain_speed):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -492,11 +494,11 @@ def plot(path, profs, snaps_by, lowest_rain):
     axes[0].set_xlabel("volume fraction (per 0.25 d_p bin)")
     axes[0].set_ylabel("height above the highest bulk sphere centre, z - z_top,bulk / d_p")
     axes[0].legend(fontsize=7, loc="upper left")
-    axes[0].text(1.2e-4, 3.0, "after: no lubricant 1 to {:.1f} d_p above the bulk\n(the rain front at the last snapshot)".format(
-        lowest_rain), fontsize=7, color="tab:blue", bbox=dict(fc="white", ec="none", alpha=0.85))
     axes[1].set_xlabel("mean v_z of the lubricant / sqrt(g d_p)")
-    axes[1].axvline(-0.5 * math.cos(math.radians(24.0)), color="tab:blue", lw=0.6, ls="--")
-    axes[1].text(-0.5, 20, "drag terminal v_z\n= -0.5 cos 24", fontsize=7, color="tab:blue", ha="right")
+    vt = -rain_speed * math.cos(math.radians(24.0))
+    axes[1].axvline(vt, color="tab:blue", lw=0.6, ls="--")
+    axes[1].text(vt - 0.1, 20, "drag terminal v_z\n= -{:g} cos 24".format(rain_speed), fontsize=7,
+                 color="tab:blue", ha="right")
     axes[1].text(0.02, 0.25, "free-fall zone: > 1 d_p above the highest bulk sphere", fontsize=7,
                  color="gray", transform=axes[1].get_yaxis_transform())
     axes[1].legend(fontsize=7, loc="upper left")
