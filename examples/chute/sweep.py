@@ -356,7 +356,9 @@ def write_outputs(outdir, results, shared_zero, args):
     print("results: " + csv_path + ", " + md_path, flush=True)
     print(summary(results), flush=True)
     series = list(results)
-    if shared_zero:
+    # the run without lubricant belongs to both series
+    if shared_zero or (any(not r["cohesion"] for r in results) and
+                       not any(r["Nr"] == 0 and not r["cohesion"] for r in results)):
         series += [dict(r, cohesion=0, C=0.0) for r in results if r["Nr"] == 0 and r["cohesion"] == 1]
     made = plots.sweep_plots(outdir, series)
     print("plots: " + ", ".join(os.path.relpath(p, outdir) for p in made), flush=True)
