@@ -200,7 +200,7 @@ def _analyze(rundir):
 
     out = dict(nbulk=int(sysinfo["nbulk"]), nlube=int(sysinfo["nlube"]), blocks=nblocks,
                steady=state.get("steady", "unknown"), flow_blocks=int(float(state.get("nblock", 0))),
-               snapevery=snapevery)
+               snapevery=snapevery, prod_steps=int(float(state["prod_end"])))
     for key in per_block[0]:
         m, se = mean_se([q.get(key, float("nan")) for q in per_block])
         out[key] = m

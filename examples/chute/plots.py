@@ -105,7 +105,7 @@ def snapshot_plots(plt, outdir, results):
         return []
     fig, axes = plt.subplots(len(rows), 2, figsize=(8, 3.1 * len(rows)), squeeze=False)
     for ax_row, r in zip(axes, rows):
-        t = r.get("snapevery", 0) * r.get("dt", 0) * r.get("blocks", 0)
+        t = r.get("prod_steps", 0) * r.get("dt", 0)
         for ax, name, what in zip(ax_row, ("snapshot.png", "snapshot_vx.png"),
                                   ("bulk blue, lubricant yellow, base gray", "v_x: blue slow, red fast")):
             path = os.path.join(outdir, r["run"], name)
