@@ -112,12 +112,15 @@ def block_quantities(z, cols, lx, ly, dz, base):
     return q, profile, w
 
 
-def stress_snapshots(rundir):
+def stress_snapshots(rundir, segsteps, prod_end):
     """Per-snapshot stress profiles from in.flow's segment files: {step: rows}.
     Segment i covers (start_i, start_{i+1}]: its first step is computed in a
-    run's setup and already belongs to the segment before."""
-    files = sorted(glob.glob(os.path.join(rundir, "stress", "seg.*.txt")),
-                   key=lambda p: int(os.path.basename(p).split(".")[1]))
+    run's setup and already belongs to the segment before. Only the segments
+    of this production count (a flow started over may leave others)."""
+    files = [p for p in glob.glob(os.path.join(rundir, "stress", "seg.*.txt"))
+             if int(os.path.basename(p).split(".")[1]) % segsteps == 0 and
+             int(os.path.basename(p).split(".")[1]) < prod_end]
+    files.sort(key=lambda p: int(os.path.basename(p).split(".")[1]))
     starts = [int(os.path.basename(p).split(".")[1]) for p in files]
     names, snaps = None, {}
     for k, path in enumerate(files):
@@ -171,7 +174,7 @@ def _analyze(rundir):
                             sumZ=g["sum_Z"], contacts=g["contacts"])
 
     # stress: per snapshot from in.flow, grouped into the analysis blocks
-    snames, snaps = stress_snapshots(rundir)
+    snames, snaps = stress_snapshots(rundir, int(float(state["segsteps"])), int(float(state["prod_end"])))
     block_len = steps[0] if steps else 0
     stress_prof = []
     if snaps and block_len:

@@ -4,6 +4,8 @@ that a signal stops cleanly, LAMMPS output files read by their header names,
 and the plot style.
 """
 
+import ctypes
+import fcntl
 import glob
 import math
 import os
@@ -106,7 +108,7 @@ class Stopper:
     def __init__(self):
         self.signum = None
         self.children = set()
-        self.lock = threading.Lock()
+        self.lock = threading.RLock()
 
     def install(self):
         for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
@@ -144,6 +146,29 @@ class RunFailed(Exception):
     """A LAMMPS run that exited non-zero; the message names its log's error."""
 
 
+def lock_run(rundir):
+    """An exclusive lock on a run directory, as an open descriptor. Passed on
+    to every LAMMPS of the run, it is held as long as any of them lives, so a
+    second driver cannot work in the same directory, not even beside a LAMMPS
+    that outlived its driver."""
+    fd = os.open(os.path.join(rundir, ".lock"), os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        os.close(fd)
+        raise RunFailed("another sweep.py, or a LAMMPS it started, is working in {}".format(rundir))
+    return fd
+
+
+def die_with_parent():
+    """In the child before exec: SIGTERM when the driver dies (Linux), so that a
+    killed driver leaves no LAMMPS behind."""
+    try:
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except OSError:
+        pass
+
+
 class Interrupted(Exception):
     pass
 
@@ -151,10 +176,11 @@ class Interrupted(Exception):
 THERMO = re.compile(r"^\s*(\d+)\s+[-+0-9.eE]")
 
 
-def first_error(logfile):
-    """The first ERROR line of a LAMMPS screen log, or its last line."""
+def first_error(logfile, offset=0):
+    """The first ERROR line of a LAMMPS screen log from offset on, or its last line."""
     last = ""
     with open(logfile, errors="replace") as f:
+        f.seek(offset)
         for line in f:
             if line.startswith("ERROR"):
                 return line.strip()
@@ -163,14 +189,17 @@ def first_error(logfile):
     return last
 
 
-def run_lammps(stopper, label, cmd, logfile, progress=None):
+def run_lammps(stopper, label, cmd, logfile, progress=None, lock_fd=None):
     """Run LAMMPS with its screen output appended to logfile; progress(step) is
-    called on every thermo line. Raises Interrupted or RunFailed."""
+    called on every thermo line; lock_fd (lock_run) goes to the child. Raises
+    Interrupted or RunFailed."""
     with open(logfile, "a") as log:
         log.write("# " + " ".join(cmd) + "\n")
         log.flush()
+        start = log.tell()
         proc = stopper.start(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                             env=lammps_env(), bufsize=1)
+                             env=lammps_env(), bufsize=1, preexec_fn=die_with_parent,
+                             pass_fds=(lock_fd,) if lock_fd is not None else ())
         if proc is None:
             raise Interrupted()
         try:
@@ -188,7 +217,7 @@ def run_lammps(stopper, label, cmd, logfile, progress=None):
     if stopper.stopped:
         raise Interrupted()
     if rc != 0:
-        raise RunFailed("{} failed (exit {}): {} (log {})".format(label, rc, first_error(logfile), logfile))
+        raise RunFailed("{} failed (exit {}): {} (log {})".format(label, rc, first_error(logfile, start), logfile))
 
 
 def read_blocks(path):

@@ -20,6 +20,7 @@ Q = Qflux_mix, Q_dry the same N_r and Coulomb semantics without cohesion.
 import argparse
 import concurrent.futures as cf
 import csv
+import glob
 import math
 import os
 import shutil
@@ -38,7 +39,7 @@ def point_name(nr, c, tr, coulomb):
 
 def run_point(stopper, args, nr, c, tr, coulomb):
     out = os.path.join(args.out, point_name(nr, c, tr, coulomb))
-    cmd = [sys.executable, os.path.join(HERE, "sweep.py"), "--preset", args.preset, "--np", "1",
+    cmd = [sys.executable, os.path.join(HERE, "sweep.py"), "--preset", args.preset, "--np", str(args.np),
            "--Nr", repr(nr), "--cohesion", "1" if c > 0 else "0", "--out", out,
            "--set", "tangential_reduce=" + tr, "--set", "coulomb=" + coulomb] + \
         (["--set", "C={:g}".format(c)] if c > 0 else []) + (["--plugin", args.plugin] if args.plugin else []) + \
@@ -83,10 +84,21 @@ def margins(rows):
             r["Q_over_dry"] = r["margin"] = float("nan")
 
 
-def choose(rows):
-    """The choice rule: the steady cohesive point with the largest margin."""
-    cands = [r for r in rows if f(r, "C") > 0 and r.get("steady") == "yes" and math.isfinite(r["margin"])]
+def choose(rows, coulomb="strict"):
+    """R1-R3: the steady cohesive point of one Coulomb semantics with the largest margin."""
+    cands = [r for r in rows if f(r, "C") > 0 and r["coulomb"] == coulomb and r.get("steady") == "yes"
+             and math.isfinite(r["margin"])]
     return max(cands, key=lambda r: r["margin"]) if cands else None
+
+
+def collect(out):
+    """Every finished point under out, whichever call ran it."""
+    rows = []
+    for path in sorted(glob.glob(os.path.join(out, "Nr*_C*_tr*_*", "results.csv"))):
+        row = list(csv.DictReader(open(path)))[0]
+        row.update(point=os.path.basename(os.path.dirname(path)))
+        rows.append(row)
+    return rows
 
 
 def plot(rows, path):
@@ -138,7 +150,8 @@ def main(argv):
                     help="Coulomb reference force (default: both)")
     ap.add_argument("--coulomb", nargs="+", default=["strict"], choices=["strict", "liggghts"],
                     help="Coulomb semantics (default strict)")
-    ap.add_argument("--parallel", type=int, default=2, help="points side by side, one core each (default 2)")
+    ap.add_argument("--parallel", type=int, default=2, help="points side by side (default 2)")
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks per point (default 1)")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="a deck variable for every point (sweep.py --set)")
     ap.add_argument("--plugin", help="granlube plugin for every point (default: sweep.py's, build/granlubeplugin.so)")
@@ -147,9 +160,12 @@ def main(argv):
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "scan"), help="default results/scan")
     ap.add_argument("--publish", metavar="DIR", help="copy regime_map.csv and regime_map.png into DIR")
     args = ap.parse_args(argv)
-    if args.parallel < 1 or not math.isfinite(args.Nr) or args.Nr <= 0 or any(
+    for item in args.set:
+        if item.split("=")[0] in ("C", "tangential_reduce", "coulomb"):
+            cd.die("regime_scan.py", "--set {}: the scan varies it; use --C, --tangential-reduce, --coulomb".format(item))
+    if args.parallel < 1 or args.np < 1 or not math.isfinite(args.Nr) or args.Nr <= 0 or any(
             not math.isfinite(c) or c <= 0 for c in args.C):
-        cd.die("regime_scan.py", "--parallel >= 1, --Nr > 0 and every --C > 0 are required")
+        cd.die("regime_scan.py", "--parallel >= 1, --np >= 1, --Nr > 0 and every --C > 0 are required")
     os.makedirs(args.out, exist_ok=True)
 
     points = []
@@ -176,6 +192,7 @@ def main(argv):
     if stopper.stopped:
         sys.stderr.write("regime_scan.py: stopped; run the same command again to resume\n")
         return 128 + stopper.signum
+    rows = collect(args.out)
     if not rows:
         return 1
     margins(rows)
@@ -195,11 +212,17 @@ def main(argv):
     print("map: " + csv_path + ", " + png_path)
     best = choose(rows)
     if best is None:
-        print("choice rule: no steady cohesive point; nothing to choose")
+        print("choice rule R3: no steady cohesive strict point; nothing to choose")
     else:
-        print("choice rule: {} (m = {:.2f}{})".format(best["point"], best["margin"],
-                                                       "" if best["margin"] >= 2 else
-                                                       "; below 2: no lubrication regime found"))
+        print("choice rule R3: {} (m = {:.2f}{})".format(best["point"], best["margin"],
+                                                          "" if best["margin"] >= 2 else
+                                                          "; below 2: no lubrication regime found"))
+        twin = [r for r in rows if r["coulomb"] == "liggghts" and f(r, "C") == f(best, "C") and
+                r["tangential_reduce"] == best["tangential_reduce"] and r.get("steady") == "yes"]
+        if twin and math.isfinite(twin[0]["margin"]):
+            mode = "liggghts" if twin[0]["margin"] > best["margin"] + 1 else "strict"
+            print("choice rule R4: m(liggghts) = {:.2f} against m(strict) = {:.2f}: the sweep uses coulomb {}".format(
+                twin[0]["margin"], best["margin"], mode))
     if args.publish:
         os.makedirs(args.publish, exist_ok=True)
         for p in (csv_path, png_path):

@@ -131,7 +131,7 @@ def build_config(args):
         given[name] = cd.check_value(name, value, known[name][0])
     values.update(given)
     if args.S is not None:
-        values["S"] = repr(args.S)
+        values["S"] = "{:g}".format(args.S)
     for name in ("S", "nbulk", "dt", "dt_dry", "travel", "prod_max", "nsnap", "block"):
         if not cd.is_number(values[name]):
             raise cd.UsageError("{} = {} is not a finite number".format(name, values[name]))
@@ -139,9 +139,17 @@ def build_config(args):
         raise cd.UsageError("size ratio S must be >= 1, got {}".format(values["S"]))
     if float(values["nbulk"]) < 1:
         raise cd.UsageError("nbulk must be >= 1, got {}".format(values["nbulk"]))
-    for name in ("dt", "dt_dry", "travel", "prod_max", "block"):
-        if float(values[name]) <= 0:
+    for name in ("dt", "dt_dry", "travel", "prod_max", "block", "rain_speed", "mu_band"):
+        if not cd.is_number(values[name]) or float(values[name]) <= 0:
             raise cd.UsageError("{} must be > 0, got {}".format(name, values[name]))
+    for name, low in (("nsnap", 2), ("nrestart", 1), ("an_blocks", 1), ("window", 3), ("min_blocks", 1),
+                      ("max_blocks", 1), ("seed", 1)):
+        v = values[name]
+        if not cd.is_number(v) or float(v) != int(float(v)) or int(float(v)) < low:
+            raise cd.UsageError("{} must be an integer >= {}, got {}".format(name, low, v))
+    if 2 * int(float(values["an_blocks"])) > int(float(values["nsnap"])):
+        raise cd.UsageError("an_blocks = {} needs nsnap >= {} (two snapshots per block), got {}".format(
+            values["an_blocks"], 2 * int(float(values["an_blocks"])), values["nsnap"]))
     nr = args.Nr if args.Nr is not None else sweep["Nr"]
     nr_dry = args.Nr_dry if args.Nr_dry is not None else (
         sweep["Nr_dry"] if "Nr_dry" in sweep and args.Nr is None else nr)
@@ -170,7 +178,7 @@ def run_name(S, nr, coh):
 def run_params(cfg, args, nr, coh, table_c):
     """What a run directory is made of: every deck value and the table's hash."""
     values = dict(cfg["values"])
-    values["Nr"] = repr(nr)
+    values["Nr"] = "{:g}".format(nr)
     values["C"] = "0" if not coh else values["C"]
     # the table's entries, not its comments or spacing, make the run
     with open(args.table) as f:
@@ -239,12 +247,22 @@ def stage_reporter(label, end_step=None):
 
 
 def run_one(stopper, cfg, args, outdir, nr, coh, params, index, total):
+    rundir = os.path.join(outdir, run_name(float(cfg["values"]["S"]), nr, coh))
+    os.makedirs(rundir, exist_ok=True)
+    lock = cd.lock_run(rundir)
+    try:
+        return run_stages(stopper, cfg, args, rundir, nr, coh, params, index, total, lock)
+    finally:
+        os.close(lock)
+
+
+def run_stages(stopper, cfg, args, rundir, nr, coh, params, index, total, lock):
     S = float(cfg["values"]["S"])
     name = run_name(S, nr, coh)
-    rundir = os.path.join(outdir, name)
-    os.makedirs(rundir, exist_ok=True)
-    with open(os.path.join(rundir, "params.json"), "w") as f:
+    tmp = os.path.join(rundir, "params.json.tmp")
+    with open(tmp, "w") as f:
         json.dump(params, f, indent=1, sort_keys=True)
+    os.replace(tmp, os.path.join(rundir, "params.json"))
     log = os.path.join(rundir, "sweep.log")
     base = cd.launcher_prefix(args.launcher, cfg["np"]) + [args.lmp]
     deck_vars = ["-var", "preset", args.preset, "-var", "plugin", args.plugin, "-var", "deckdir", HERE,
@@ -256,12 +274,12 @@ def run_one(stopper, cfg, args, outdir, nr, coh, params, index, total):
     print("[{}/{}] {} (np {})".format(index, total, name, cfg["np"]), flush=True)
 
     if not os.path.exists(os.path.join(rundir, "prepared.restart")):
-        deck = ["-in", os.path.join(HERE, "in.prepare"), "-var", "Nr", repr(nr), "-var", "table", args.table]
+        deck = ["-in", os.path.join(HERE, "in.prepare"), "-var", "Nr", "{:g}".format(nr), "-var", "table", args.table]
         if not coh:
             deck += ["-var", "C", "0"]
         t0 = cd.now()
         cd.run_lammps(stopper, name + " prepare", base + deck + deck_vars + logfile, log,
-                      stage_reporter(name + " prepare"))
+                      stage_reporter(name + " prepare"), lock)
         print("  {} prepared in {}".format(name, cd.fmt_seconds(cd.now() - t0)), flush=True)
 
     if cd.read_state(rundir).get("phase") != "done":
@@ -272,7 +290,7 @@ def run_one(stopper, cfg, args, outdir, nr, coh, params, index, total):
                                                               os.path.basename(state.get("ckpt", ""))), flush=True)
         t0 = cd.now()
         cd.run_lammps(stopper, name + " flow", base + ["-in", os.path.join(HERE, "in.flow")] + deck_vars + logfile,
-                      log, stage_reporter(name + " flow", end))
+                      log, stage_reporter(name + " flow", end), lock)
         print("  {} flow and production in {}".format(name, cd.fmt_seconds(cd.now() - t0)), flush=True)
 
     if not os.path.exists(os.path.join(rundir, "analysis.done")):
@@ -280,7 +298,7 @@ def run_one(stopper, cfg, args, outdir, nr, coh, params, index, total):
         if args.movie:
             deck += ["-var", "movie", "1"]
         t0 = cd.now()
-        cd.run_lammps(stopper, name + " analysis", base + deck + deck_vars + logfile, log)
+        cd.run_lammps(stopper, name + " analysis", base + deck + deck_vars + logfile, log, None, lock)
         print("  {} analysis in {}".format(name, cd.fmt_seconds(cd.now() - t0)), flush=True)
 
     v = cfg["values"]

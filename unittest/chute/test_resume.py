@@ -17,6 +17,7 @@ import csv
 import glob
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -62,8 +63,32 @@ def same_rows(a, b):
 
 def lammps_alive(out):
     """LAMMPS processes (or mpirun) still working in the directory out."""
-    p = subprocess.run(["pgrep", "-f", "-a", out + "/"], capture_output=True, text=True)
-    return [l for l in p.stdout.splitlines() if "pgrep" not in l and "test_resume" not in l]
+    p = subprocess.run(["pgrep", "-f", "-a", "lmp .*" + re.escape(out + "/")], capture_output=True, text=True)
+    return [l for l in p.stdout.splitlines() if " pgrep " not in l]
+
+
+def freeze(out):
+    """Stop every LAMMPS of out where it is, so that it cannot finish its stage
+    between the trigger and the signal; returns their pids."""
+    pids = [int(l.split()[0]) for l in lammps_alive(out)]
+    for pid in pids:
+        os.kill(pid, signal.SIGSTOP)
+    return pids
+
+
+def thaw(pids):
+    for pid in pids:
+        try:
+            os.kill(pid, signal.SIGCONT)
+        except ProcessLookupError:
+            pass
+
+
+def wait_gone(out, timeout=30):
+    t0 = time.time()
+    while lammps_alive(out) and time.time() - t0 < timeout:
+        time.sleep(0.05)
+    return not lammps_alive(out)
 
 
 def start(cmd):
@@ -106,7 +131,8 @@ def main(build):
     stages = [
         ("preparation", lambda d: os.path.exists(os.path.join(d, "log.lammps")),
          lambda d: os.path.exists(os.path.join(d, "prepared.restart"))),
-        ("steady-state blocks", lambda d: glob.glob(os.path.join(d, "ckpt.flow.*")),
+        ("steady-state blocks", lambda d: "ckpt.flow" in (open(os.path.join(d, "flow.state")).read()
+                                                         if os.path.exists(os.path.join(d, "flow.state")) else ""),
          lambda d: phase(d) == "done"),
         ("production", lambda d: len(glob.glob(os.path.join(d, "dump", "prod.*"))) >= 3,
          lambda d: phase(d) == "done"),
@@ -119,7 +145,10 @@ def main(build):
         proc = start(sweep(out))
         hit = wait_for(proc, lambda: trigger(rundir))
         if hit:
+            stopped = freeze(out)
             proc.send_signal(signal.SIGTERM)
+            time.sleep(0.3)     # the driver forwards it to the stopped LAMMPS
+            thaw(stopped)
         text = proc.communicate()[0]
         left = lammps_alive(out)
         check(hit and proc.returncode == 128 + signal.SIGTERM and not left and not finished(rundir),
@@ -139,7 +168,7 @@ def main(build):
     hit = wait_for(proc, lambda: glob.glob(os.path.join(rundir, "ckpt.flow.*")))
     os.killpg(proc.pid, signal.SIGKILL)   # no chance to clean up
     proc.wait()
-    time.sleep(0.2)
+    check(wait_gone(out), "SIGKILL of sweep.py: its LAMMPS dies with it (parent-death signal)")
     ckpts = glob.glob(os.path.join(rundir, "ckpt.flow.*"))
     if hit and ckpts:
         data = open(ckpts[0], "rb").read()
@@ -152,16 +181,41 @@ def main(build):
     check(hit and p.returncode == 0 and ok,
           "SIGKILL inside a checkpoint (partial restart file and state) resumes to the uninterrupted CSV " + why)
 
+    # --- a flow started over (flow.state deleted by hand) redoes the analysis ------------
+    out = os.path.join(base, "restarted")
+    shutil.copytree(ref, out)
+    os.remove(os.path.join(out, RUN, "flow.state"))
+    p = subprocess.run(sweep(out), capture_output=True, text=True)
+    ok, why = same_rows(reference, read_csv(os.path.join(out, "results.csv")))
+    check(p.returncode == 0 and "analysis in" in p.stdout and ok,
+          "flow.state deleted: the flow and the analysis are redone, same CSV " + why)
+
+    # --- N_r written as 4 or 4.0 is the same run; a second driver in the same directory is refused
+    p = subprocess.run(sweep(ref)[:-1] + ["4.0"], capture_output=True, text=True)
+    check(p.returncode == 0 and "prepared in" not in p.stdout, "--Nr 4.0 reuses the run made with --Nr 4")
+    out = os.path.join(base, "two-drivers")
+    first = start(sweep(out))
+    hit = wait_for(first, lambda: lammps_alive(out))
+    stopped = freeze(out)
+    p = subprocess.run(sweep(out), capture_output=True, text=True)
+    thaw(stopped)
+    first.communicate()
+    check(hit and p.returncode == 1 and "another sweep.py" in p.stdout and first.returncode == 0,
+          "a second sweep.py in a directory in use is refused (exit {}), the first finishes".format(p.returncode))
+
     # --- Ctrl-C: SIGINT to the process group, and to sweep.py alone -----------------
     for target in ("group", "sweep.py"):
         out = os.path.join(base, "sigint-" + target)
         proc = start([sys.executable, SWEEP] + common + ["--out", out, "--Nr", "4", "0", "--parallel", "1"])
         first = os.path.join(out, RUN)
         hit = wait_for(proc, lambda: glob.glob(os.path.join(first, "ckpt.flow.*")))
+        stopped = freeze(out)
         if target == "group":
             os.killpg(proc.pid, signal.SIGINT)
         else:
             proc.send_signal(signal.SIGINT)
+        time.sleep(0.3)
+        thaw(stopped)
         proc.communicate()
         second = os.path.join(out, "S5_Nr0_coh1", "prepared.restart")
         check(hit and proc.returncode == 130 and not os.path.exists(second) and not lammps_alive(out),
