@@ -49,7 +49,7 @@ def main(build):
             deck, p.returncode, "; " + [l for l in p.stdout.splitlines() if "ERROR" in l][0]
             if "ERROR" in p.stdout else ""))
     check(os.path.exists(os.path.join(hand, "analysis.done")), "the decks by hand finish the analysis")
-    # bounded rain: the flow cell's top is rain_gap = 4 d_p above the highest
+    # bounded rain: the flow cell's top is rain_gap = 2.5 d_p above the highest
     # bulk sphere, with every atom below it (the settling cell is three fill heights)
     probe = os.path.join(hand, "in.probe")
     with open(probe, "w") as f:
@@ -58,8 +58,8 @@ def main(build):
     p = subprocess.run([lmp, "-in", probe, "-log", "none"], capture_output=True, text=True, env=env)
     words = [l.split() for l in p.stdout.splitlines() if l.startswith("PROBE")]
     lz, zbulk, zall = (float(x) for x in words[0][1:]) if words else (0.0, 0.0, 1.0)
-    check(abs(lz - (zbulk + 4.0)) < 1e-6 and zall < lz,
-          "flow cell top 4 d_p above the highest bulk sphere, every atom below it (Lz {:.3f}, bulk {:.3f}, "
+    check(abs(lz - (zbulk + 2.5)) < 1e-6 and zall < lz,
+          "flow cell top 2.5 d_p above the highest bulk sphere, every atom below it (Lz {:.3f}, bulk {:.3f}, "
           "highest atom {:.3f})".format(lz, zbulk, zall))
     p = subprocess.run([lmp, "-in", "in.prepare", "-var", "plugin", plugin, "-var", "out", hand,
                         "-var", "preset", "test", "-var", "Nr", "4", "-var", "C", "2e4", "-var", "settle_max", "0.2",
