@@ -166,9 +166,21 @@ def main(build):
     rundir = os.path.join(out, RUN)
     proc = start(sweep(out))
     hit = wait_for(proc, lambda: glob.glob(os.path.join(rundir, "ckpt.flow.*")))
+    stopped = freeze(out)
     os.killpg(proc.pid, signal.SIGKILL)   # no chance to clean up
     proc.wait()
-    check(wait_gone(out), "SIGKILL of sweep.py: its LAMMPS dies with it (parent-death signal)")
+    time.sleep(0.2)
+    # the parent-death signal: SIGTERM is pending in the stopped LAMMPS at once
+    # (without it, LAMMPS would run on until its next write into the closed pipe)
+    pending = []
+    for pid in stopped:
+        with open("/proc/{}/status".format(pid)) as f:
+            fields = dict(l.split(":", 1) for l in f if ":" in l)
+        pending.append(int(fields["SigPnd"], 16) | int(fields["ShdPnd"], 16))
+    thaw(stopped)
+    term = 1 << (signal.SIGTERM - 1)
+    check(hit and pending and all(p & term for p in pending) and wait_gone(out),
+          "SIGKILL of sweep.py: its LAMMPS gets SIGTERM at once (parent-death signal) and is gone")
     ckpts = glob.glob(os.path.join(rundir, "ckpt.flow.*"))
     if hit and ckpts:
         data = open(ckpts[0], "rb").read()
