@@ -279,7 +279,8 @@ def production_mu(rundir):
     if os.path.exists(old):
         st = aggregate_last_block(old)
         return float(abs(st[:, 7].sum()) / abs(st[:, 5].sum()))
-    _, snaps = aggregate.stress_snapshots(rundir)      # new: one profile per snapshot
+    state = aggregate.cd.read_state(rundir)             # new: one profile per snapshot
+    _, snaps = aggregate.stress_snapshots(rundir, int(float(state["segsteps"])), int(float(state["prod_end"])))
     arr = np.sum([snaps[k] for k in sorted(snaps)], axis=0)
     names, _ = aggregate.cd.read_blocks(sorted(glob.glob(os.path.join(rundir, "stress", "seg.*.txt")))[0])
     col = {n: k for k, n in enumerate(names)}
