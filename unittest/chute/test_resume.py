@@ -67,12 +67,48 @@ def lammps_alive(out):
     return [l for l in p.stdout.splitlines() if " pgrep " not in l]
 
 
+def lammps_pids(out):
+    """The same as lammps_alive, read from /proc: fast enough to poll."""
+    pids = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            argv = open("/proc/{}/cmdline".format(entry), "rb").read().split(b"\0")
+        except OSError:
+            continue
+        if argv and os.path.basename(argv[0]) == b"lmp" and any(
+                (out + "/").encode() in a for a in argv):
+            pids.append(int(entry))
+    return pids
+
+
+def proc_status(pid):
+    with open("/proc/{}/status".format(pid)) as f:
+        return dict(l.rstrip("\n").split(":\t", 1) for l in f if ":\t" in l)
+
+
+def wait_state(pids, ok, timeout=30):
+    """Wait until ok(status) holds for every live pid of pids."""
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        try:
+            if all(ok(proc_status(pid)) for pid in pids):
+                return True
+        except (OSError, ValueError):
+            pids = [pid for pid in pids if os.path.exists("/proc/{}".format(pid))]
+            continue
+        time.sleep(0.001)
+    return False
+
+
 def freeze(out):
-    """Stop every LAMMPS of out where it is, so that it cannot finish its stage
-    between the trigger and the signal; returns their pids."""
-    pids = [int(l.split()[0]) for l in lammps_alive(out)]
+    """Stop every LAMMPS of out where it is; returns their pids once all of
+    them are stopped (SIGSTOP is asynchronous)."""
+    pids = lammps_pids(out)
     for pid in pids:
         os.kill(pid, signal.SIGSTOP)
+    wait_state(pids, lambda st: st["State"].startswith("T"))
     return pids
 
 
@@ -82,6 +118,32 @@ def thaw(pids):
             os.kill(pid, signal.SIGCONT)
         except ProcessLookupError:
             pass
+
+
+def frozen_in_stage(out, proc, trigger, finished, timeout=120):
+    """LAMMPS of out stopped at a moment when trigger() holds and finished()
+    does not. The stage's outputs are looked at only while LAMMPS is stopped,
+    so a stage that lasts milliseconds (the test preset's analysis) cannot
+    finish between the look and the signal. Returns the stopped pids, or None
+    if the stage ran to its end between two looks or the driver exited."""
+    t0 = time.time()
+    while proc.poll() is None and time.time() - t0 < timeout:
+        pids = freeze(out)
+        if pids:
+            if finished():
+                thaw(pids)
+                return None
+            if trigger():
+                return pids
+            thaw(pids)
+        time.sleep(0.002)
+    return None
+
+
+def signal_reached(pids, signum, timeout=30):
+    """The driver has forwarded signum: it is pending in every stopped LAMMPS."""
+    bit = 1 << (signum - 1)
+    return wait_state(pids, lambda st: (int(st["SigPnd"], 16) | int(st["ShdPnd"], 16)) & bit)
 
 
 def wait_gone(out, timeout=30):
@@ -142,18 +204,28 @@ def main(build):
     for k, (stage, trigger, finished) in enumerate(stages):
         out = os.path.join(base, "kill{}".format(k))
         rundir = os.path.join(out, RUN)
-        proc = start(sweep(out))
-        hit = wait_for(proc, lambda: trigger(rundir))
+        for attempt in range(3):
+            # a stage of milliseconds can run to its end between two looks on a
+            # loaded machine: that is a miss of the window, not a failure; retry
+            proc = start(sweep(out))
+            stopped = frozen_in_stage(out, proc, lambda: trigger(rundir), lambda: finished(rundir))
+            hit = stopped is not None
+            if hit:
+                break
+            proc.communicate()
+            print("     (missed the {} window, attempt {})".format(stage, attempt + 1), flush=True)
+            shutil.rmtree(out, ignore_errors=True)
+        forwarded = False
         if hit:
-            stopped = freeze(out)
             proc.send_signal(signal.SIGTERM)
-            time.sleep(0.3)     # the driver forwards it to the stopped LAMMPS
+            forwarded = signal_reached(stopped, signal.SIGTERM)
             thaw(stopped)
         text = proc.communicate()[0]
         left = lammps_alive(out)
-        check(hit and proc.returncode == 128 + signal.SIGTERM and not left and not finished(rundir),
-              "SIGTERM during {}: LAMMPS stops at once, sweep.py exits 143 ({}), no LAMMPS left ({})".format(
-                  stage, proc.returncode, len(left)))
+        check(hit and forwarded and proc.returncode == 128 + signal.SIGTERM and not left
+              and not finished(rundir),
+              "SIGTERM during {}: forwarded to LAMMPS ({}), LAMMPS stops at once, sweep.py exits 143 ({}), "
+              "no LAMMPS left ({})".format(stage, forwarded, proc.returncode, len(left)))
         if not hit:
             print(text[-2000:])
         p = subprocess.run(sweep(out), capture_output=True, text=True)
@@ -165,21 +237,17 @@ def main(build):
     out = os.path.join(base, "kill-in-checkpoint")
     rundir = os.path.join(out, RUN)
     proc = start(sweep(out))
-    hit = wait_for(proc, lambda: glob.glob(os.path.join(rundir, "ckpt.flow.*")))
-    stopped = freeze(out)
+    stopped = frozen_in_stage(out, proc, lambda: glob.glob(os.path.join(rundir, "ckpt.flow.*")),
+                              lambda: False)
+    hit = stopped is not None
     os.killpg(proc.pid, signal.SIGKILL)   # no chance to clean up
     proc.wait()
-    time.sleep(0.2)
-    # the parent-death signal: SIGTERM is pending in the stopped LAMMPS at once
-    # (without it, LAMMPS would run on until its next write into the closed pipe)
-    pending = []
-    for pid in stopped:
-        with open("/proc/{}/status".format(pid)) as f:
-            fields = dict(l.split(":", 1) for l in f if ":" in l)
-        pending.append(int(fields["SigPnd"], 16) | int(fields["ShdPnd"], 16))
-    thaw(stopped)
-    term = 1 << (signal.SIGTERM - 1)
-    check(hit and pending and all(p & term for p in pending) and wait_gone(out),
+    # the parent-death signal: SIGTERM is pending in the stopped LAMMPS once the
+    # driver is gone (without it, LAMMPS would run on until its next write into
+    # the closed pipe)
+    pending = hit and signal_reached(stopped, signal.SIGTERM, timeout=5)
+    thaw(stopped or [])
+    check(hit and pending and wait_gone(out),
           "SIGKILL of sweep.py: its LAMMPS gets SIGTERM at once (parent-death signal) and is gone")
     ckpts = glob.glob(os.path.join(rundir, "ckpt.flow.*"))
     if hit and ckpts:
@@ -220,17 +288,19 @@ def main(build):
         out = os.path.join(base, "sigint-" + target)
         proc = start([sys.executable, SWEEP] + common + ["--out", out, "--Nr", "4", "0", "--parallel", "1"])
         first = os.path.join(out, RUN)
-        hit = wait_for(proc, lambda: glob.glob(os.path.join(first, "ckpt.flow.*")))
-        stopped = freeze(out)
+        stopped = frozen_in_stage(out, proc, lambda: glob.glob(os.path.join(first, "ckpt.flow.*")),
+                                  lambda: False)
+        hit = stopped is not None
         if target == "group":
             os.killpg(proc.pid, signal.SIGINT)
         else:
             proc.send_signal(signal.SIGINT)
-        time.sleep(0.3)
-        thaw(stopped)
+        forwarded = hit and signal_reached(stopped, signal.SIGINT)
+        thaw(stopped or [])
         proc.communicate()
         second = os.path.join(out, "S5_Nr0_coh1", "prepared.restart")
-        check(hit and proc.returncode == 130 and not os.path.exists(second) and not lammps_alive(out),
+        check(hit and forwarded and proc.returncode == 130 and not os.path.exists(second)
+              and not lammps_alive(out),
               "SIGINT to the {}: exit 130 ({}), the queued run not started, nothing left running".format(
                   target, proc.returncode))
     p = subprocess.run([sys.executable, SWEEP] + common + ["--out", out, "--Nr", "4", "0"],
