@@ -19,6 +19,7 @@ standard error of that mean, std(blocks)/sqrt(n_blocks).
 
 import csv
 import glob
+import json
 import math
 import os
 import sys
@@ -132,6 +133,33 @@ def stress_snapshots(rundir, segsteps, prod_end):
     return names, snaps
 
 
+def balance_band(rundir, state):
+    """(tan(angle), mu_band) the flow deck judged the run with: from flow.state,
+    or for runs of older decks from the driver's params.json; (None, None) if
+    neither records them."""
+    if "tan_angle_used" in state and "mu_band_used" in state:
+        return float(state["tan_angle_used"]), float(state["mu_band_used"])
+    path = os.path.join(rundir, "params.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            deck = json.load(f).get("deck", {})
+        if "angle" in deck and "mu_band" in deck:
+            return math.tan(math.radians(float(deck["angle"]))), float(deck["mu_band"])
+    return None, None
+
+
+def production_verdict(window_verdict, mu_cell, tan_angle, mu_band):
+    """The steady-state verdict with the production's check (doc/validation.md,
+    amendment A1): a run that passed the window test is steady only if the
+    production's mean |sum P_xz| / sum P_zz is within mu_band of tan(angle) as
+    well; otherwise it was not in momentum balance while it was measured."""
+    if window_verdict != "yes":
+        return window_verdict
+    if tan_angle is None or not math.isfinite(mu_cell):
+        return "unchecked"
+    return "yes" if abs(mu_cell - tan_angle) <= mu_band else "unbalanced"
+
+
 def mean_se(values):
     v = np.array([x for x in values if np.isfinite(x)], dtype=float)
     if len(v) == 0:
@@ -208,6 +236,9 @@ def _analyze(rundir):
         m, se = mean_se([q.get(key, float("nan")) for q in per_block])
         out[key] = m
         out[key + "_err"] = se
+    out["steady_window"] = out["steady"]
+    out["steady"] = production_verdict(out["steady"], out.get("mu_cell", float("nan")),
+                                       *balance_band(rundir, state))
 
     # rain: the share of the lubricant in the free-fall zone, last flow window
     snames_f, srows = cd.read_table(os.path.join(rundir, "steady.txt"))

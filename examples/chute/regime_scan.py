@@ -197,7 +197,7 @@ def main(argv):
         return 1
     margins(rows)
     rows.sort(key=lambda r: (r["coulomb"], f(r, "Nr"), r["tangential_reduce"], f(r, "C")))
-    keys = ["point", "S", "Nr", "C", "tangential_reduce", "coulomb", "steady", "Qflux_mix", "Qflux_mix_err",
+    keys = ["point", "S", "Nr", "C", "tangential_reduce", "coulomb", "steady", "steady_window", "Qflux_mix", "Qflux_mix_err",
             "Q_over_dry", "margin", "Q_mix", "Q_mix_err", "Q_bulk", "Q_bulk_err", "h", "h_err", "v_slip",
             "v_slip_err", "phi_mix", "phi_mix_err", "u_mix", "sigma", "sigma_err", "n_pp", "n_pl", "n_ll",
             "Z_p", "mu_cell", "mu_cell_err", "rain_fraction", "flow_blocks"]

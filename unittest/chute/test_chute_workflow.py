@@ -77,7 +77,7 @@ def main(build):
         return 1
     rows = list(csv.DictReader(open(os.path.join(out, "results.csv"))))
     check(len(rows) == 2, "one CSV row per run (N_r = 0 and 4)")
-    text = ("run", "steady", "tangential_reduce", "coulomb")
+    text = ("run", "steady", "steady_window", "tangential_reduce", "coulomb")
     rows = {float(r["Nr"]): {k: (float(v) if k not in text else v) for k, v in r.items()} for r in rows}
     dry = rows[0.0]
     check(dry["nlube"] == 0 and dry["dt"] == 6e-5 and dry["Qflux_mix"] > 0.0,
@@ -93,7 +93,29 @@ def main(build):
     check(math.isclose(r["sumZ"], 2.0 * r["contacts"], rel_tol=1e-9),
           "sum of Z over atoms = 2 x contacts ({} vs {})".format(r["sumZ"], 2.0 * r["contacts"]))
     check(0.0 <= r["sigma"] <= 1.5, "coverage in range ({:.4f})".format(r["sigma"]))
-    check(r["C"] == 8e4 and r["steady"] in ("yes", "accelerating", "arrested"),
+    # amendment A1 of doc/validation.md: a window verdict "yes" stands only if the
+    # production's mu_cell is within mu_band of tan 24 deg
+    state = {}
+    for line in open(os.path.join(out, r["run"], "flow.state")):
+        parts = line.split()
+        state[parts[1]] = parts[3]
+    tan24 = math.tan(math.radians(24.0))
+    check(abs(float(state["tan_angle_used"]) - tan24) < 1e-15 and float(state["mu_band_used"]) == 0.025,
+          "flow.state records the balance the flow was judged by (tan 24 = {}, band {})".format(
+              state["tan_angle_used"], state["mu_band_used"]))
+    for row in rows.values():
+        expect = row["steady_window"]
+        if expect == "yes":
+            expect = "yes" if abs(row["mu_cell"] - tan24) <= 0.025 else "unbalanced"
+        check(row["steady"] == expect, "N_r = {:g}: verdict {} from window {} and production mu_cell {:.4f}".format(
+            row["Nr"], row["steady"], row["steady_window"], row["mu_cell"]))
+    sys.path.insert(0, CHUTE)
+    import aggregate
+    cases = [("yes", 0.40, "unbalanced"), ("yes", 0.46, "yes"), ("yes", 0.48, "unbalanced"),
+             ("accelerating", 0.445, "accelerating"), ("yes", float("nan"), "unchecked")]
+    check(all(aggregate.production_verdict(w, mu, tan24, 0.025) == v for w, mu, v in cases),
+          "production_verdict: out of the band is unbalanced, other verdicts pass through")
+    check(r["C"] == 8e4 and r["steady"] in ("yes", "unbalanced", "accelerating", "arrested"),
           "C from the table (8e4) and a steady-state verdict ({}) in the CSV".format(r["steady"]))
     for name in ("flow_rate_vs_Nr.png", "velocity_profiles.png", "mu_of_I.png", "steady_state.png",
                  "sigma_histogram.png"):
