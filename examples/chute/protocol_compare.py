@@ -453,7 +453,7 @@ def main(argv):
             new_windows=[dict(last=w[0], trend=w[1], se=w[2], mu=w[3], verdict=w[4]) for w in nw],
             mu=[float(x) for x in H["mu"]], v=[float(x) for x in H["v"]])
         logf = os.path.join(d, "sweep.log")
-        for line in open(logf if os.path.exists(logf) else os.path.join(d, "log.lammps")):
+        for line in open(logf if os.path.exists(logf) else os.path.join(d, "log.flow.lammps")):
             if line.startswith("in.flow: window of") or line.startswith("WARNING: no steady") \
                     or line.startswith("in.flow: steady after") or line.startswith("WARNING: not steady"):
                 print("    deck log: " + line.rstrip())

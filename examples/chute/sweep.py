@@ -270,7 +270,10 @@ def run_stages(stopper, cfg, args, rundir, nr, coh, params, index, total, lock):
     for k, v in cfg["given"].items():
         if not (k == "C" and not coh):
             deck_vars += ["-var", k, v]
-    logfile = ["-log", os.path.join(rundir, "log.lammps"), "-echo", "none"]
+
+    def logfile(stage):
+        # one LAMMPS log per stage (a resumed stage starts its log anew); sweep.log has everything
+        return ["-log", os.path.join(rundir, "log.{}.lammps".format(stage)), "-echo", "none"]
     print("[{}/{}] {} (np {})".format(index, total, name, cfg["np"]), flush=True)
 
     if not os.path.exists(os.path.join(rundir, "prepared.restart")):
@@ -278,7 +281,7 @@ def run_stages(stopper, cfg, args, rundir, nr, coh, params, index, total, lock):
         if not coh:
             deck += ["-var", "C", "0"]
         t0 = cd.now()
-        cd.run_lammps(stopper, name + " prepare", base + deck + deck_vars + logfile, log,
+        cd.run_lammps(stopper, name + " prepare", base + deck + deck_vars + logfile("prepare"), log,
                       stage_reporter(name + " prepare"), lock)
         print("  {} prepared in {}".format(name, cd.fmt_seconds(cd.now() - t0)), flush=True)
 
@@ -289,7 +292,8 @@ def run_stages(stopper, cfg, args, rundir, nr, coh, params, index, total, lock):
             print("  {} resuming the flow ({}) from {}".format(name, state.get("phase"),
                                                               os.path.basename(state.get("ckpt", ""))), flush=True)
         t0 = cd.now()
-        cd.run_lammps(stopper, name + " flow", base + ["-in", os.path.join(HERE, "in.flow")] + deck_vars + logfile,
+        cd.run_lammps(stopper, name + " flow",
+                      base + ["-in", os.path.join(HERE, "in.flow")] + deck_vars + logfile("flow"),
                       log, stage_reporter(name + " flow", end), lock)
         print("  {} flow and production in {}".format(name, cd.fmt_seconds(cd.now() - t0)), flush=True)
 
@@ -298,7 +302,7 @@ def run_stages(stopper, cfg, args, rundir, nr, coh, params, index, total, lock):
         if args.movie:
             deck += ["-var", "movie", "1"]
         t0 = cd.now()
-        cd.run_lammps(stopper, name + " analysis", base + deck + deck_vars + logfile, log, None, lock)
+        cd.run_lammps(stopper, name + " analysis", base + deck + deck_vars + logfile("analysis"), log, None, lock)
         print("  {} analysis in {}".format(name, cd.fmt_seconds(cd.now() - t0)), flush=True)
 
     v = cfg["values"]

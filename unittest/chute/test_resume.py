@@ -191,7 +191,7 @@ def main(build):
         return open(os.path.join(d, "flow.state")).read().split()[3] if os.path.exists(
             os.path.join(d, "flow.state")) else ""
     stages = [
-        ("preparation", lambda d: os.path.exists(os.path.join(d, "log.lammps")),
+        ("preparation", lambda d: os.path.exists(os.path.join(d, "log.prepare.lammps")),
          lambda d: os.path.exists(os.path.join(d, "prepared.restart"))),
         ("steady-state blocks", lambda d: "ckpt.flow" in (open(os.path.join(d, "flow.state")).read()
                                                          if os.path.exists(os.path.join(d, "flow.state")) else ""),
