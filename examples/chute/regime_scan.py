@@ -7,6 +7,7 @@ apply the choice rule of doc/validation.md to the result.
 
     examples/chute/regime_scan.py [--preset validation] [--parallel 2] [--out results/scan]
     examples/chute/regime_scan.py --coulomb liggghts --C 1e4 2e4 --tangential-reduce no
+    examples/chute/regime_scan.py --collect --out results/scan    # the map again, from the run directories
 
 Each point is a sweep.py run in a directory of its own (resumable: run the same
 command again after a kill; SIGINT/SIGTERM stop every point). Writes
@@ -30,6 +31,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
+import aggregate  # noqa: E402
 import chute_driver as cd  # noqa: E402
 
 
@@ -91,12 +93,16 @@ def choose(rows, coulomb="strict"):
     return max(cands, key=lambda r: r["margin"]) if cands else None
 
 
-def collect(out):
-    """Every finished point under out, whichever call ran it."""
+def collect(out, reanalyze=False):
+    """Every finished point under out, whichever call ran it; with reanalyze,
+    each run's quantities and verdict are computed again from its files by this
+    aggregate.py (the run's own results.csv keeps the driver's row)."""
     rows = []
     for path in sorted(glob.glob(os.path.join(out, "Nr*_C*_tr*_*", "results.csv"))):
         row = list(csv.DictReader(open(path)))[0]
         row.update(point=os.path.basename(os.path.dirname(path)))
+        if reanalyze:
+            row.update(aggregate.analyze(os.path.join(os.path.dirname(path), row["run"])))
         rows.append(row)
     return rows
 
@@ -159,6 +165,9 @@ def main(argv):
     ap.add_argument("--table", help="table file (default: sweep.py's, potentials/paper_table2.sjkr)")
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "scan"), help="default results/scan")
     ap.add_argument("--publish", metavar="DIR", help="copy regime_map.csv and regime_map.png into DIR")
+    ap.add_argument("--collect", action="store_true",
+                    help="run nothing: analyse every finished point under --out again (this aggregate.py), "
+                         "write the map and apply the choice rule")
     args = ap.parse_args(argv)
     for item in args.set:
         if item.split("=")[0] in ("C", "tangential_reduce", "coulomb"):
@@ -172,6 +181,8 @@ def main(argv):
     for coulomb in args.coulomb:
         points += [(0.0, 0.0, "no", coulomb), (args.Nr, 0.0, "no", coulomb)]
         points += [(args.Nr, c, tr, coulomb) for tr in args.tangential_reduce for c in args.C]
+    if args.collect:
+        points = []
     stopper = cd.Stopper()
     stopper.install()
     rows = []
@@ -192,7 +203,7 @@ def main(argv):
     if stopper.stopped:
         sys.stderr.write("regime_scan.py: stopped; run the same command again to resume\n")
         return 128 + stopper.signum
-    rows = collect(args.out)
+    rows = collect(args.out, reanalyze=args.collect)
     if not rows:
         return 1
     margins(rows)
