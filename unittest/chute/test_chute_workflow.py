@@ -135,6 +135,26 @@ def main(build):
     published = list(csv.DictReader(open(pub + ".csv"))) if os.path.exists(pub + ".csv") else []
     check(len(published) == 2 and os.path.exists(os.path.join(pub, "flow_rate_vs_Nr.png")),
           "--publish copies the CSV ({} rows) and the plots".format(len(published)))
+    # regime_scan.py --collect analyses a finished point again from its files: a
+    # point whose results.csv was spoilt gets the sweep's numbers back
+    scan = os.path.join(build, "chute-test-scan")
+    shutil.rmtree(scan, ignore_errors=True)
+    point = os.path.join(scan, "Nr4_C80000_trno_strict")
+    os.makedirs(point)
+    os.symlink(os.path.join(out, r["run"]), os.path.join(point, r["run"]))
+    original = [row for row in csv.DictReader(open(os.path.join(out, "results.csv"))) if row["run"] == r["run"]]
+    spoilt = dict(original[0], Qflux_mix="0", steady="bogus")
+    with open(os.path.join(point, "results.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(spoilt))
+        w.writeheader()
+        w.writerow(spoilt)
+    p3 = subprocess.run([sys.executable, os.path.join(CHUTE, "regime_scan.py"), "--collect", "--out", scan],
+                        capture_output=True, text=True)
+    mapped = list(csv.DictReader(open(os.path.join(scan, "regime_map.csv")))) if p3.returncode == 0 else []
+    check(len(mapped) == 1 and math.isclose(float(mapped[0]["Qflux_mix"]), r["Qflux_mix"], rel_tol=1e-12)
+          and mapped[0]["steady"] == r["steady"] and "choice rule R3" in p3.stdout,
+          "regime_scan.py --collect recomputes a point from its run directory (exit {}, Qflux_mix {})".format(
+              p3.returncode, mapped[0]["Qflux_mix"] if mapped else "-"))
     print("{} passed, {} failed".format(0 if failures else 1, 1 if failures else 0))
     return 1 if failures else 0
 
