@@ -67,55 +67,71 @@ def lammps_alive(out):
     return [l for l in p.stdout.splitlines() if " pgrep " not in l]
 
 
-def lammps_pids(out):
-    """The same as lammps_alive, read from /proc: fast enough to poll."""
-    pids = []
+def lammps_groups(out):
+    """Process groups of the LAMMPS runs working in out, read from /proc (fast
+    enough to poll). The driver starts each run (lmp, or the launcher with its
+    ranks) in a session of its own, so the group holds all of it."""
+    groups = set()
     for entry in os.listdir("/proc"):
         if not entry.isdigit():
             continue
         try:
             argv = open("/proc/{}/cmdline".format(entry), "rb").read().split(b"\0")
+            if argv and os.path.basename(argv[0]).startswith(b"lmp") and any(
+                    (out + "/").encode() in a for a in argv):
+                groups.add(os.getpgid(int(entry)))
+        except (OSError, ProcessLookupError):
+            continue
+    return groups
+
+
+def group_states(pgids):
+    """{pid: state letter} of every process in the groups pgids."""
+    states = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            stat = open("/proc/{}/stat".format(entry)).read()
         except OSError:
             continue
-        if argv and os.path.basename(argv[0]) == b"lmp" and any(
-                (out + "/").encode() in a for a in argv):
-            pids.append(int(entry))
-    return pids
+        fields = stat[stat.rindex(")") + 2:].split()    # state ppid pgrp ...
+        if int(fields[2]) in pgids:
+            states[int(entry)] = fields[0]
+    return states
 
 
-def proc_status(pid):
-    with open("/proc/{}/status".format(pid)) as f:
-        return dict(l.rstrip("\n").split(":\t", 1) for l in f if ":\t" in l)
-
-
-def wait_state(pids, ok, timeout=30):
-    """Wait until ok(status) holds for every live pid of pids."""
+def freeze(out, timeout=30):
+    """Stop every LAMMPS run of out (its whole process group, so that a shell
+    command it runs stops too) and return the groups once every member is
+    stopped, with no new run started meanwhile; [] if there is none, None if
+    a run exited while being stopped."""
+    pgids = lammps_groups(out)
+    for pgid in pgids:
+        try:
+            os.killpg(pgid, signal.SIGSTOP)
+        except ProcessLookupError:
+            pass
     t0 = time.time()
     while time.time() - t0 < timeout:
-        try:
-            if all(ok(proc_status(pid)) for pid in pids):
-                return True
-        except (OSError, ValueError):
-            pids = [pid for pid in pids if os.path.exists("/proc/{}".format(pid))]
-            continue
+        states = group_states(pgids)
+        if any(st in "ZX" for st in states.values()) or set(pgids) - set(states):
+            thaw(pgids)
+            return None
+        if all(st == "T" for st in states.values()):
+            if lammps_groups(out) != pgids:     # a run started in the meantime
+                thaw(pgids)
+                return None
+            return sorted(pgids)
         time.sleep(0.001)
-    return False
+    thaw(pgids)
+    return None
 
 
-def freeze(out):
-    """Stop every LAMMPS of out where it is; returns their pids once all of
-    them are stopped (SIGSTOP is asynchronous)."""
-    pids = lammps_pids(out)
-    for pid in pids:
-        os.kill(pid, signal.SIGSTOP)
-    wait_state(pids, lambda st: st["State"].startswith("T"))
-    return pids
-
-
-def thaw(pids):
-    for pid in pids:
+def thaw(pgids):
+    for pgid in pgids or []:
         try:
-            os.kill(pid, signal.SIGCONT)
+            os.killpg(pgid, signal.SIGCONT)
         except ProcessLookupError:
             pass
 
@@ -124,26 +140,41 @@ def frozen_in_stage(out, proc, trigger, finished, timeout=120):
     """LAMMPS of out stopped at a moment when trigger() holds and finished()
     does not. The stage's outputs are looked at only while LAMMPS is stopped,
     so a stage that lasts milliseconds (the test preset's analysis) cannot
-    finish between the look and the signal. Returns the stopped pids, or None
-    if the stage ran to its end between two looks or the driver exited."""
+    finish between the look and the signal. Returns the stopped groups, or
+    None if the stage ran to its end between two looks or the driver exited."""
     t0 = time.time()
     while proc.poll() is None and time.time() - t0 < timeout:
-        pids = freeze(out)
-        if pids:
+        pgids = freeze(out)
+        if pgids:
             if finished():
-                thaw(pids)
+                thaw(pgids)
                 return None
             if trigger():
-                return pids
-            thaw(pids)
+                return pgids
+            thaw(pgids)
         time.sleep(0.002)
     return None
 
 
-def signal_reached(pids, signum, timeout=30):
-    """The driver has forwarded signum: it is pending in every stopped LAMMPS."""
+def signal_reached(pgids, signum, timeout=30):
+    """signum is pending in every stopped run (in the group leader, the process
+    the driver started: the forwarded signal goes to the whole group, the
+    parent-death signal to the leader). False if a leader is gone."""
     bit = 1 << (signum - 1)
-    return wait_state(pids, lambda st: (int(st["SigPnd"], 16) | int(st["ShdPnd"], 16)) & bit)
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        try:
+            pending = []
+            for pgid in pgids:
+                with open("/proc/{}/status".format(pgid)) as f:
+                    st = dict(l.rstrip("\n").split(":\t", 1) for l in f if ":\t" in l)
+                pending.append((int(st["SigPnd"], 16) | int(st["ShdPnd"], 16)) & bit)
+        except OSError:
+            return False
+        if all(pending):
+            return True
+        time.sleep(0.001)
+    return False
 
 
 def wait_gone(out, timeout=30):
@@ -212,15 +243,16 @@ def main(build):
             hit = stopped is not None
             if hit:
                 break
-            proc.communicate()
+            text = proc.communicate()[0]
             print("     (missed the {} window, attempt {})".format(stage, attempt + 1), flush=True)
-            shutil.rmtree(out, ignore_errors=True)
+            if attempt < 2:
+                shutil.rmtree(out, ignore_errors=True)
         forwarded = False
         if hit:
             proc.send_signal(signal.SIGTERM)
             forwarded = signal_reached(stopped, signal.SIGTERM)
             thaw(stopped)
-        text = proc.communicate()[0]
+            text = proc.communicate()[0]
         left = lammps_alive(out)
         check(hit and forwarded and proc.returncode == 128 + signal.SIGTERM and not left
               and not finished(rundir),
@@ -240,7 +272,8 @@ def main(build):
     stopped = frozen_in_stage(out, proc, lambda: glob.glob(os.path.join(rundir, "ckpt.flow.*")),
                               lambda: False)
     hit = stopped is not None
-    os.killpg(proc.pid, signal.SIGKILL)   # no chance to clean up
+    if hit:
+        os.killpg(proc.pid, signal.SIGKILL)   # no chance to clean up
     proc.wait()
     # the parent-death signal: SIGTERM is pending in the stopped LAMMPS once the
     # driver is gone (without it, LAMMPS would run on until its next write into
