@@ -133,31 +133,47 @@ def stress_snapshots(rundir, segsteps, prod_end):
     return names, snaps
 
 
-def balance_band(rundir, state):
-    """(tan(angle), mu_band) the flow deck judged the run with: from flow.state,
-    or for runs of older decks from the driver's params.json; (None, None) if
-    neither records them."""
-    if "tan_angle_used" in state and "mu_band_used" in state:
-        return float(state["tan_angle_used"]), float(state["mu_band_used"])
+PRODUCTION_LIMIT = 3.0     # standard errors (doc/validation.md, amendment A1)
+
+
+def judged_angle(rundir, state):
+    """tan(angle) of the flow that was run: from flow.state, or for runs of
+    older decks from the driver's params.json; None if neither records it."""
+    if "tan_angle_used" in state:
+        return float(state["tan_angle_used"])
     path = os.path.join(rundir, "params.json")
     if os.path.exists(path):
         with open(path) as f:
             deck = json.load(f).get("deck", {})
-        if "angle" in deck and "mu_band" in deck:
-            return math.tan(math.radians(float(deck["angle"]))), float(deck["mu_band"])
-    return None, None
+        if "angle" in deck:
+            return math.tan(math.radians(float(deck["angle"])))
+    return None
 
 
-def production_verdict(window_verdict, mu_cell, tan_angle, mu_band):
-    """The steady-state verdict with the production's check (doc/validation.md,
-    amendment A1): a run that passed the window test is steady only if the
-    production's mean |sum P_xz| / sum P_zz is within mu_band of tan(angle) as
-    well; otherwise it was not in momentum balance while it was measured."""
+def trend_t(values):
+    """Slope of a least-squares line through values (one per block) in units
+    of its standard error (from the residuals, n - 2 degrees of freedom)."""
+    y = np.asarray(values, dtype=float)
+    if len(y) < 3 or not np.all(np.isfinite(y)):
+        return float("nan")
+    x = np.arange(len(y), dtype=float) - (len(y) - 1) / 2.0
+    slope = np.dot(x, y) / np.dot(x, x)
+    resid = y - y.mean() - slope * x
+    se = math.sqrt(np.dot(resid, resid) / (len(y) - 2) / np.dot(x, x))
+    return slope / se if se > 0 else (0.0 if slope == 0 else math.copysign(float("inf"), slope))
+
+
+def production_verdict(window_verdict, trend, mu_dev, limit=PRODUCTION_LIMIT):
+    """The steady-state verdict with the production's own check (amendment A1):
+    a run that passed the window test is `unbalanced` if its production shows
+    a bulk-flux trend, or a mean |sum P_xz| / sum P_zz different from
+    tan(angle), by more than limit standard errors; both are zero in a steady
+    flow."""
     if window_verdict != "yes":
         return window_verdict
-    if tan_angle is None or not math.isfinite(mu_cell):
+    if math.isnan(trend) or math.isnan(mu_dev):
         return "unchecked"
-    return "yes" if abs(mu_cell - tan_angle) <= mu_band else "unbalanced"
+    return "unbalanced" if abs(trend) > limit or abs(mu_dev) > limit else "yes"
 
 
 def mean_se(values):
@@ -236,9 +252,13 @@ def _analyze(rundir):
         m, se = mean_se([q.get(key, float("nan")) for q in per_block])
         out[key] = m
         out[key + "_err"] = se
+    # the production's own steadiness: bulk-flux trend and mu_cell - tan(angle), in standard errors
+    out["prod_trend_t"] = trend_t([q.get("Qflux_bulk", float("nan")) for q in per_block])
+    tan_angle = judged_angle(rundir, state)
+    mu, mu_se = out.get("mu_cell", float("nan")), out.get("mu_cell_err", float("nan"))
+    out["prod_mu_t"] = (mu - tan_angle) / mu_se if tan_angle is not None and mu_se > 0 else float("nan")
     out["steady_window"] = out["steady"]
-    out["steady"] = production_verdict(out["steady"], out.get("mu_cell", float("nan")),
-                                       *balance_band(rundir, state))
+    out["steady"] = production_verdict(out["steady"], out["prod_trend_t"], out["prod_mu_t"])
 
     # rain: the share of the lubricant in the free-fall zone, last flow window
     snames_f, srows = cd.read_table(os.path.join(rundir, "steady.txt"))

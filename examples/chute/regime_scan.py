@@ -74,8 +74,9 @@ def f(r, k):
 
 
 def margins(rows):
-    """m for every cohesive point, from the dry point of its N_r and semantics."""
-    dry = {(f(r, "Nr"), r["coulomb"]): r for r in rows if f(r, "C") == 0}
+    """m for every cohesive point, from the dry point of its N_r and semantics;
+    none where that reference is not steady (R1 covers references too)."""
+    dry = {(f(r, "Nr"), r["coulomb"]): r for r in rows if f(r, "C") == 0 and r.get("steady") == "yes"}
     for r in rows:
         ref = dry.get((f(r, "Nr"), r["coulomb"]))
         if f(r, "C") > 0 and ref is not None:
@@ -102,7 +103,12 @@ def collect(out, reanalyze=False):
         row = list(csv.DictReader(open(path)))[0]
         row.update(point=os.path.basename(os.path.dirname(path)))
         if reanalyze:
-            row.update(aggregate.analyze(os.path.join(os.path.dirname(path), row["run"])))
+            try:
+                row.update(aggregate.analyze(os.path.join(os.path.dirname(path), row["run"])))
+            except (OSError, KeyError, ValueError, IndexError) as err:
+                print("regime_scan.py: {} left out, its run directory cannot be analysed: {}".format(
+                    row["point"], err), file=sys.stderr)
+                continue
         rows.append(row)
     return rows
 
@@ -208,8 +214,8 @@ def main(argv):
         return 1
     margins(rows)
     rows.sort(key=lambda r: (r["coulomb"], f(r, "Nr"), r["tangential_reduce"], f(r, "C")))
-    keys = ["point", "S", "Nr", "C", "tangential_reduce", "coulomb", "steady", "steady_window", "Qflux_mix", "Qflux_mix_err",
-            "Q_over_dry", "margin", "Q_mix", "Q_mix_err", "Q_bulk", "Q_bulk_err", "h", "h_err", "v_slip",
+    keys = ["point", "S", "Nr", "C", "tangential_reduce", "coulomb", "steady", "steady_window", "prod_trend_t",
+            "prod_mu_t", "Qflux_mix", "Qflux_mix_err", "Q_over_dry", "margin", "Qflux_bulk", "Qflux_bulk_err", "Q_mix", "Q_mix_err", "Q_bulk", "Q_bulk_err", "h", "h_err", "v_slip",
             "v_slip_err", "phi_mix", "phi_mix_err", "u_mix", "sigma", "sigma_err", "n_pp", "n_pl", "n_ll",
             "Z_p", "mu_cell", "mu_cell_err", "rain_fraction", "flow_blocks"]
     csv_path = os.path.join(args.out, "regime_map.csv")

@@ -94,27 +94,33 @@ def main(build):
           "sum of Z over atoms = 2 x contacts ({} vs {})".format(r["sumZ"], 2.0 * r["contacts"]))
     check(0.0 <= r["sigma"] <= 1.5, "coverage in range ({:.4f})".format(r["sigma"]))
     # amendment A1 of doc/validation.md: a window verdict "yes" stands only if the
-    # production's mu_cell is within mu_band of tan 24 deg
+    # production shows neither a bulk-flux trend nor mu_cell != tan 24 deg at more
+    # than 3 standard errors
     state = {}
     for line in open(os.path.join(out, r["run"], "flow.state")):
         parts = line.split()
         state[parts[1]] = parts[3]
     tan24 = math.tan(math.radians(24.0))
-    check(abs(float(state["tan_angle_used"]) - tan24) < 1e-15 and float(state["mu_band_used"]) == 0.025,
-          "flow.state records the balance the flow was judged by (tan 24 = {}, band {})".format(
-              state["tan_angle_used"], state["mu_band_used"]))
+    check(abs(float(state["tan_angle_used"]) - tan24) < 1e-15,
+          "flow.state records the angle the flow was run at (tan 24 = {})".format(state["tan_angle_used"]))
     for row in rows.values():
         expect = row["steady_window"]
         if expect == "yes":
-            expect = "yes" if abs(row["mu_cell"] - tan24) <= 0.025 else "unbalanced"
-        check(row["steady"] == expect, "N_r = {:g}: verdict {} from window {} and production mu_cell {:.4f}".format(
-            row["Nr"], row["steady"], row["steady_window"], row["mu_cell"]))
+            expect = "yes" if abs(row["prod_trend_t"]) <= 3 and abs(row["prod_mu_t"]) <= 3 else "unbalanced"
+        check(row["steady"] == expect and math.isclose(
+            row["prod_mu_t"], (row["mu_cell"] - tan24) / row["mu_cell_err"], rel_tol=1e-9),
+              "N_r = {:g}: verdict {} from window {}, production trend {:.2f} and mu {:.2f} standard errors".format(
+                  row["Nr"], row["steady"], row["steady_window"], row["prod_trend_t"], row["prod_mu_t"]))
     sys.path.insert(0, CHUTE)
     import aggregate
-    cases = [("yes", 0.40, "unbalanced"), ("yes", 0.46, "yes"), ("yes", 0.48, "unbalanced"),
-             ("accelerating", 0.445, "accelerating"), ("yes", float("nan"), "unchecked")]
-    check(all(aggregate.production_verdict(w, mu, tan24, 0.025) == v for w, mu, v in cases),
-          "production_verdict: out of the band is unbalanced, other verdicts pass through")
+    # y = 1, 2, 4 at x = -1, 0, 1: slope 3/2, residuals 1/6, -1/3, 1/6, se = sqrt((1/6)/1/2)
+    check(math.isclose(aggregate.trend_t([1.0, 2.0, 4.0]), 1.5 / math.sqrt(1.0 / 12.0), rel_tol=1e-12),
+          "trend_t of 1, 2, 4 is 3 sqrt(3) ({})".format(aggregate.trend_t([1.0, 2.0, 4.0])))
+    cases = [("yes", 0.5, -1.0, "yes"), ("yes", 3.5, 0.0, "unbalanced"), ("yes", 0.0, -3.5, "unbalanced"),
+             ("yes", -2.9, 2.9, "yes"), ("accelerating", 9.0, 9.0, "accelerating"),
+             ("yes", float("nan"), 0.0, "unchecked")]
+    check(all(aggregate.production_verdict(w, t, m) == v for w, t, m, v in cases),
+          "production_verdict: beyond 3 standard errors is unbalanced, other verdicts pass through")
     check(r["C"] == 8e4 and r["steady"] in ("yes", "unbalanced", "accelerating", "arrested"),
           "C from the table (8e4) and a steady-state verdict ({}) in the CSV".format(r["steady"]))
     for name in ("flow_rate_vs_Nr.png", "velocity_profiles.png", "mu_of_I.png", "steady_state.png",
