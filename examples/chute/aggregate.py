@@ -257,6 +257,7 @@ def _analyze(rundir):
     tan_angle = judged_angle(rundir, state)
     mu, mu_se = out.get("mu_cell", float("nan")), out.get("mu_cell_err", float("nan"))
     out["prod_mu_t"] = (mu - tan_angle) / mu_se if tan_angle is not None and mu_se > 0 else float("nan")
+    out["tan_angle"] = tan_angle if tan_angle is not None else float("nan")
     out["steady_window"] = out["steady"]
     out["steady"] = production_verdict(out["steady"], out["prod_trend_t"], out["prod_mu_t"])
 

@@ -77,6 +77,10 @@ def sweep_plots(outdir, results):
                     bad = [k for k, r in enumerate(rows) if r.get("steady") not in ("yes", None)]
                     if bad:
                         ax.plot(x[bad], y[bad], st["marker"], ms=10, mfc="none", color="k")
+            tans = {round(num(r, "tan_angle"), 12) for r in results if math.isfinite(num(r, "tan_angle"))}
+            if name == "friction" and len(tans) == 1:
+                # a steady layer's |P_xz|/P_zz; below it a layer still accelerates
+                ax.axhline(tans.pop(), color="k", ls=":", lw=0.8, label=r"tan(angle), steady flow")
             ax.set_xlabel(xlabel)
             ax.set_ylabel(ylabel)
             if logy:

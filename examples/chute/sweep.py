@@ -335,6 +335,22 @@ def ratio(a, sa, b, sb):
     return r, abs(r) * math.hypot(sa / a if a else 0.0, sb / b if b else 0.0)
 
 
+def verdict_note(r):
+    """What a verdict other than yes means for this run, in words."""
+    v = r.get("steady")
+    if v == "unbalanced":
+        t, m = r.get("prod_trend_t", float("nan")), r.get("prod_mu_t", float("nan"))
+        way = "slowing down" if t < 0 and not m < 0 else "still accelerating"
+        return "{} in production (flux trend {:+.1f}, friction {:+.1f} standard errors from steady)".format(way, t, m)
+    if v == "accelerating":
+        return "still accelerating after {} blocks".format(r.get("flow_blocks"))
+    if v == "arrested":
+        return "arrested"
+    if v == "unchecked":
+        return "the production was too short to check its steadiness"
+    return str(v)
+
+
 def summary(results):
     """A few lines a newcomer reads: each run's flux against N_r = 0 and
     against the same N_r without cohesion, its coverage and its steady state."""
@@ -356,7 +372,7 @@ def summary(results):
         if r["Nr"] > 0:
             line += "; coverage {:.2f}".format(r["sigma"])
         if r.get("steady") != "yes":
-            line += "  [not steady: {}]".format(r.get("steady"))
+            line += "\n  {:36s} [not a steady flow rate: {}]".format("", verdict_note(r))
         lines.append(line)
     return ("flow rate = Qflux_mix in d_p^2 sqrt(g d_p), +- one standard error; friction = the cell's\n"
             "effective friction (tan 24 = 0.445 in steady flow, less while it accelerates):\n" + "\n".join(lines))
