@@ -323,10 +323,13 @@ def estimate_cost(cfg, throughput):
     for nr in sorted(set(cfg["Nr"]) | set(cfg["Nr_dry"])):
         dt = v["dt_dry"] if nr == 0 else v["dt"]
         atoms = int(v["nbulk"] * (1 + nr) + 25)
-        # settling, the steady-state search (assume 30 blocks), production at ~1 d_p per time unit
-        time_units = v["settle_max"] / 2 + 30 * v["block"] + min(v["travel"], v["prod_max"])
-        steps = time_units / dt
-        rows.append((nr, atoms, steps, atoms * steps / throughput / 3600.0))
+        # settling, the steady-state search (from min_blocks to max_blocks blocks), production
+        # at ~1 d_p per time unit
+        spans = [v["settle_max"] / 2 + n * v["block"] + min(v["travel"], v["prod_max"])
+                 for n in (v["min_blocks"], v["max_blocks"])]
+        steps = [t / dt for t in spans]
+        rows.append((nr, atoms, steps[0], steps[1], atoms * steps[0] / throughput / 3600.0,
+                     atoms * steps[1] / throughput / 3600.0))
     return rows
 
 
@@ -415,10 +418,10 @@ def main(argv):
     try:
         cfg = build_config(args)
         if args.cost:
-            print("# preset {}: N_r, atoms, steps, core-hours at {:.3g} atom-steps/core-s".format(
-                args.preset, args.throughput))
-            for nr, atoms, steps, ch in estimate_cost(cfg, args.throughput):
-                print("{:8g} {:9d} {:12.3g} {:10.1f}".format(nr, atoms, steps, ch))
+            print("# preset {}: N_r, atoms, steps and core-hours at {:.3g} atom-steps/core-s, "
+                  "if steady at min_blocks / only at max_blocks".format(args.preset, args.throughput))
+            for nr, atoms, s_lo, s_hi, ch_lo, ch_hi in estimate_cost(cfg, args.throughput):
+                print("{:8g} {:9d} {:10.3g} {:10.3g} {:8.1f} {:8.1f}".format(nr, atoms, s_lo, s_hi, ch_lo, ch_hi))
             return 0
         for path, what in ((args.lmp, "LAMMPS executable"), (args.plugin, "granlube plugin"),
                            (args.table, "table file")):
