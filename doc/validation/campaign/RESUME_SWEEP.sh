@@ -1,0 +1,17 @@
+#!/bin/sh
+# The S = 10 sweep (doc/validation.md: sweep rules, amendment B2) at the scan's
+# choice: R3's (C, tangential_reduce) and R4's Coulomb semantics, both from
+# main's regime_scan.py --collect (verdicts with amendment A1). Rerun to resume.
+set -e
+map=$(/usr/bin/python3 examples/chute/regime_scan.py --collect --out results/campaign/scan)
+echo "$map" | grep "^choice rule"
+choice=$(echo "$map" | sed -n 's/^choice rule R3: Nr[0-9.]*_C\([0-9.e+]*\)_tr\([a-z]*\)_strict.*/\1 \2/p')
+coulomb=$(echo "$map" | sed -n 's/^choice rule R4: .*the sweep uses coulomb \([a-z]*\)$/\1/p')
+if [ -z "$choice" ] || [ -z "$coulomb" ]; then echo "RESUME_SWEEP: R3 or R4 not decided yet"; exit 1; fi
+set -- $choice
+echo "RESUME_SWEEP: C = $1, tangential_reduce $2, coulomb $coulomb"
+nice -n 10 /usr/bin/python3 results/campaign/chute-90f630b/sweep.py --preset validation --parallel 2 --np 1 \
+  --Nr 0 20 100 300 600 --Nr-dry 100 300 600 --cohesion 1 0 --out results/campaign/sweep \
+  --set C=$1 --set tangential_reduce=$2 --set coulomb=$coulomb --set seed=7241 \
+  --set min_blocks=40 --set max_blocks=120 \
+  --plugin $PWD/results/campaign/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr
