@@ -229,7 +229,10 @@ def main(argv):
     print("map: " + csv_path + ", " + png_path)
     best = choose(rows)
     if best is None:
-        print("choice rule R3: no steady cohesive strict point; nothing to choose")
+        steady = [r["point"] for r in rows if f(r, "C") > 0 and r["coulomb"] == "strict" and r.get("steady") == "yes"]
+        print("choice rule R3: nothing to choose: " + (
+            "no steady dry reference for the steady cohesive strict points ({})".format(", ".join(steady))
+            if steady else "no steady cohesive strict point"))
     else:
         print("choice rule R3: {} (m = {:.2f}{})".format(best["point"], best["margin"],
                                                           "" if best["margin"] >= 2 else
