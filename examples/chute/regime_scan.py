@@ -75,10 +75,12 @@ def f(r, k):
 
 def margins(rows):
     """m for every cohesive point, from the dry point of its N_r and semantics;
-    none where that reference is not steady (R1 covers references too)."""
-    dry = {(f(r, "Nr"), r["coulomb"]): r for r in rows if f(r, "C") == 0 and r.get("steady") == "yes"}
+    `reference` is that point's verdict (a margin against a reference that is
+    not steady is provisional: amendments A4, B3 of doc/validation.md)."""
+    dry = {(f(r, "Nr"), r["coulomb"]): r for r in rows if f(r, "C") == 0}
     for r in rows:
         ref = dry.get((f(r, "Nr"), r["coulomb"]))
+        r["reference"] = ref.get("steady", "") if ref is not None and f(r, "C") > 0 else ""
         if f(r, "C") > 0 and ref is not None:
             se = math.hypot(f(r, "Qflux_mix_err"), f(ref, "Qflux_mix_err"))
             r["Q_over_dry"] = f(r, "Qflux_mix") / f(ref, "Qflux_mix")
@@ -215,7 +217,8 @@ def main(argv):
     margins(rows)
     rows.sort(key=lambda r: (r["coulomb"], f(r, "Nr"), r["tangential_reduce"], f(r, "C")))
     keys = ["point", "S", "Nr", "C", "tangential_reduce", "coulomb", "steady", "steady_window", "prod_trend_t",
-            "prod_mu_t", "Qflux_mix", "Qflux_mix_err", "Q_over_dry", "margin", "Qflux_bulk", "Qflux_bulk_err", "Q_mix", "Q_mix_err", "Q_bulk", "Q_bulk_err", "h", "h_err", "v_slip",
+            "prod_mu_t", "Qflux_mix", "Qflux_mix_err", "Q_over_dry", "margin", "reference", "Qflux_bulk",
+            "Qflux_bulk_err", "Q_mix", "Q_mix_err", "Q_bulk", "Q_bulk_err", "h", "h_err", "v_slip",
             "v_slip_err", "phi_mix", "phi_mix_err", "u_mix", "sigma", "sigma_err", "n_pp", "n_pl", "n_ll",
             "Z_p", "mu_cell", "mu_cell_err", "rain_fraction", "flow_blocks"]
     csv_path = os.path.join(args.out, "regime_map.csv")
@@ -231,12 +234,13 @@ def main(argv):
     if best is None:
         steady = [r["point"] for r in rows if f(r, "C") > 0 and r["coulomb"] == "strict" and r.get("steady") == "yes"]
         print("choice rule R3: nothing to choose: " + (
-            "no steady dry reference for the steady cohesive strict points ({})".format(", ".join(steady))
+            "no dry reference yet for the steady cohesive strict points ({})".format(", ".join(steady))
             if steady else "no steady cohesive strict point"))
     else:
-        print("choice rule R3: {} (m = {:.2f}{})".format(best["point"], best["margin"],
-                                                          "" if best["margin"] >= 2 else
-                                                          "; below 2: no lubrication regime found"))
+        print("choice rule R3: {} (m = {:.2f}{}{})".format(
+            best["point"], best["margin"], "" if best["margin"] >= 2 else "; below 2: no lubrication regime found",
+            "" if best["reference"] == "yes" else
+            "; provisional (B3): the dry reference is {}".format(best["reference"])))
         twin = [r for r in rows if r["coulomb"] == "liggghts" and f(r, "C") == f(best, "C") and
                 r["tangential_reduce"] == best["tangential_reduce"] and r.get("steady") == "yes"]
         if twin and math.isfinite(twin[0]["margin"]):

@@ -161,6 +161,19 @@ def main(build):
           and mapped[0]["steady"] == r["steady"] and "choice rule R3" in p3.stdout,
           "regime_scan.py --collect recomputes a point from its run directory (exit {}, Qflux_mix {})".format(
               p3.returncode, mapped[0]["Qflux_mix"] if mapped else "-"))
+    # R2-R3 on hand-made rows: m = (8 - 6) / sqrt(0.3^2 + 0.4^2) = 4 and (6.5 - 6) / 0.5 = 1;
+    # the dry reference is not steady, so the choice carries its verdict (B3)
+    import regime_scan
+    def point(c, q, se, steady):
+        return dict(point="Nr100_C{:g}_trno_strict".format(c), Nr="100", C=str(c), coulomb="strict",
+                    tangential_reduce="no", Qflux_mix=str(q), Qflux_mix_err=str(se), steady=steady)
+    hand = [point(0, 6.0, 0.4, "unbalanced"), point(4e4, 8.0, 0.3, "yes"), point(2e4, 6.5, 0.3, "yes"),
+            point(8e4, 9.0, 0.3, "accelerating")]
+    regime_scan.margins(hand)
+    best = regime_scan.choose(hand)
+    check(math.isclose(hand[1]["margin"], 4.0, rel_tol=1e-12) and math.isclose(hand[2]["margin"], 1.0, rel_tol=1e-12)
+          and best is hand[1] and best["reference"] == "unbalanced",
+          "R2 margins 4 and 1 by hand, R3 picks the steady point with the larger one, its reference's verdict kept")
     print("{} passed, {} failed".format(0 if failures else 1, 1 if failures else 0))
     return 1 if failures else 0
 
