@@ -21,3 +21,4 @@ one() {  # POINT NR COHESION C TR RUNDIR
 one Nr100_C0_trno_strict 100.0 0 0 no S10_Nr100_coh0 &
 one Nr100_C80000_trno_strict 100.0 1 80000 no S10_Nr100_coh1 &
 wait
+one Nr100_C20000_tryes_strict 100.0 1 20000 yes S10_Nr100_coh1
