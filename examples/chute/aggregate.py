@@ -118,11 +118,11 @@ def stress_snapshots(rundir, segsteps, prod_end):
     Segment i covers (start_i, start_{i+1}]: its first step is computed in a
     run's setup and already belongs to the segment before. Only the segments
     of this production count (a flow started over may leave others)."""
-    files = [p for p in glob.glob(os.path.join(rundir, "stress", "seg.*.txt"))
-             if int(os.path.basename(p).split(".")[1]) % segsteps == 0 and
-             int(os.path.basename(p).split(".")[1]) < prod_end]
-    files.sort(key=lambda p: int(os.path.basename(p).split(".")[1]))
-    starts = [int(os.path.basename(p).split(".")[1]) for p in files]
+    segments = sorted((int(os.path.basename(p).split(".")[1]), p)
+                      for p in glob.glob(os.path.join(rundir, "stress", "seg.*.txt")))
+    segments = [(start, p) for start, p in segments if start % segsteps == 0 and start < prod_end]
+    starts = [start for start, _ in segments]
+    files = [p for _, p in segments]
     names, snaps = None, {}
     for k, path in enumerate(files):
         end = starts[k + 1] if k + 1 < len(files) else float("inf")

@@ -17,7 +17,6 @@ import csv
 import glob
 import math
 import os
-import re
 import shutil
 import signal
 import subprocess
@@ -61,12 +60,6 @@ def same_rows(a, b):
     return True, ""
 
 
-def lammps_alive(out):
-    """LAMMPS processes (or mpirun) still working in the directory out."""
-    p = subprocess.run(["pgrep", "-f", "-a", "lmp .*" + re.escape(out + "/")], capture_output=True, text=True)
-    return [l for l in p.stdout.splitlines() if " pgrep " not in l]
-
-
 def lammps_groups(out):
     """Process groups of the LAMMPS runs working in out, read from /proc (fast
     enough to poll). The driver starts each run (lmp, or the launcher with its
@@ -83,6 +76,11 @@ def lammps_groups(out):
         except (OSError, ProcessLookupError):
             continue
     return groups
+
+
+def lammps_alive(out):
+    """The process groups of LAMMPS runs still working in the directory out."""
+    return sorted(lammps_groups(out))
 
 
 def group_states(pgids):
