@@ -37,7 +37,7 @@ FIGURES = [
 
 def settings(results):
     r = results[0]
-    cs = sorted({r["C"] for r in results if r["cohesion"]})
+    cs = sorted({r["C"] for r in results if r["cohesion"] and r["Nr"] > 0})
     c = ", ".join("{:g}".format(x) for x in cs) or "0"
     return "S = {:g}, C = {} $m_p g/d_p^2$, tangential_reduce {}, coulomb {}".format(
         r["S"], c, r["tangential_reduce"], r["coulomb"])

@@ -25,6 +25,7 @@ python3-matplotlib). See doc/chute.md for every quantity and column.
 import argparse
 import concurrent.futures as cf
 import csv
+import glob
 import hashlib
 import json
 import math
@@ -38,6 +39,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 import aggregate  # noqa: E402
 import chute_driver as cd  # noqa: E402
+import findings  # noqa: E402
 import plots  # noqa: E402
 
 # What the driver sweeps per preset; the decks' values are in preset.<name>.
@@ -89,6 +91,9 @@ def parse_args(argv):
     p.add_argument("--throughput", type=float, default=DEFAULT_THROUGHPUT,
                    help="atom-steps per core-second for --cost (default %(default)g: the full-size "
                         "N_r = 300 cell, doc/chute.md)")
+    p.add_argument("--collect", action="store_true",
+                   help="run nothing: analyse every finished run directory under --out again with this "
+                        "aggregate.py and write the CSV, table, plots and findings (with --publish)")
     return p.parse_args(argv)
 
 
@@ -305,15 +310,39 @@ def run_stages(stopper, cfg, args, rundir, nr, coh, params, index, total, lock):
         cd.run_lammps(stopper, name + " analysis", base + deck + deck_vars + logfile("analysis"), log, None, lock)
         print("  {} analysis in {}".format(name, cd.fmt_seconds(cd.now() - t0)), flush=True)
 
-    v = cfg["values"]
-    result = dict(run=name, S=S, Nr=nr, Nr_per_saturation=nr / (4 * S ** 2), cohesion=coh,
-                  C=params["C_used"], tangential_reduce=v["tangential_reduce"], coulomb=v["coulomb"],
-                  dt=float(v["dt"] if nr > 0 else v["dt_dry"]), nbulk_target=int(float(v["nbulk"])))
-    for k in cfg["given"]:
+    return run_row(rundir, params, cfg["given"])
+
+
+# deck values every row reports, set or not: they decide when production starts
+PROTOCOL_KEYS = ("seed", "min_blocks", "max_blocks")
+
+
+def run_row(rundir, params, given):
+    """One CSV row: the run's parameters (from params.json) and aggregate.analyze."""
+    d = params["deck"]
+    S, nr = float(d["S"]), float(d["Nr"])
+    result = dict(run=os.path.basename(rundir), S=S, Nr=nr, Nr_per_saturation=nr / (4 * S ** 2),
+                  cohesion=params["cohesion"], C=params["C_used"], tangential_reduce=d["tangential_reduce"],
+                  coulomb=d["coulomb"], dt=float(d["dt"] if nr > 0 else d["dt_dry"]),
+                  nbulk_target=int(float(d["nbulk"])))
+    for k in list(given) + [k for k in PROTOCOL_KEYS if k in d]:
         if k not in result:
-            result[k] = cfg["given"][k]
+            result[k] = given.get(k, d.get(k))
     result.update(aggregate.analyze(rundir))
     return result
+
+
+def collect(outdir):
+    """Rows of every finished run directory under outdir, analysed again here."""
+    rows = []
+    for path in sorted(glob.glob(os.path.join(outdir, "S*_Nr*_coh*", "analysis.done"))):
+        rundir = os.path.dirname(path)
+        try:
+            with open(os.path.join(rundir, "params.json")) as f:
+                rows.append(run_row(rundir, json.load(f), {}))
+        except (OSError, KeyError, ValueError, IndexError) as err:
+            print("sweep.py: {} left out, it cannot be analysed: {}".format(rundir, err), file=sys.stderr)
+    return rows
 
 
 def estimate_cost(cfg, throughput):
@@ -392,15 +421,20 @@ def write_outputs(outdir, results, shared_zero, args):
         for r in sorted(results, key=lambda r: (-r["cohesion"], r["Nr"])):
             w.writerow(r)
     md_path = os.path.join(outdir, "results.md")
+    judged = findings.report(results)
     with open(md_path, "w") as f:
         f.write(aggregate.table(results))
+        f.write("\n```\n" + judged + "\n```\n")
     print("results: " + csv_path + ", " + md_path, flush=True)
     print(summary(results), flush=True)
+    print(judged, flush=True)
     series = list(results)
-    # the run without lubricant belongs to both series
-    if shared_zero or (any(not r["cohesion"] for r in results) and
-                       not any(r["Nr"] == 0 and not r["cohesion"] for r in results)):
-        series += [dict(r, cohesion=0, C=0.0) for r in results if r["Nr"] == 0 and r["cohesion"] == 1]
+    # the run without lubricant belongs to both series, whichever cohesion it was run with
+    zeros = [r for r in results if r["Nr"] == 0]
+    for coh in (0, 1):
+        if zeros and not any(r["cohesion"] == coh for r in zeros) and (
+                shared_zero or any(r["cohesion"] == coh for r in results)):
+            series.append(dict(zeros[0], cohesion=coh, **({} if coh else {"C": 0.0})))
     made = plots.sweep_plots(outdir, series)
     print("plots: " + ", ".join(os.path.relpath(p, outdir) for p in made), flush=True)
     if args.publish:
@@ -413,8 +447,25 @@ def write_outputs(outdir, results, shared_zero, args):
         print("published: " + dest, flush=True)
 
 
+def collect_main(args):
+    given = [o for o, v in (("--Nr", args.Nr), ("--Nr-dry", args.Nr_dry), ("--cohesion", args.cohesion),
+                            ("--S", args.S), ("--set", args.set), ("--cost", args.cost), ("--movie", args.movie))
+             if v]
+    if given:
+        cd.die("sweep.py", "--collect runs nothing and takes --out and --publish only, not {}".format(
+            ", ".join(given)))
+    outdir = os.path.abspath(args.out or os.path.join(ROOT, "results", args.preset))
+    results = collect(outdir)
+    if not results:
+        cd.die("sweep.py", "--collect: no finished run directory (S*_Nr*_coh* with analysis.done) in " + outdir)
+    write_outputs(outdir, results, False, args)
+    return 0
+
+
 def main(argv):
     args = parse_args(argv)
+    if args.collect:
+        return collect_main(args)
     try:
         cfg = build_config(args)
         if args.cost:

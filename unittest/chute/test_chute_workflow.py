@@ -161,6 +161,23 @@ def main(build):
           and mapped[0]["steady"] == r["steady"] and "choice rule R3" in p3.stdout,
           "regime_scan.py --collect recomputes a point from its run directory (exit {}, Qflux_mix {})".format(
               p3.returncode, mapped[0]["Qflux_mix"] if mapped else "-"))
+    # sweep.py --collect analyses every finished run directory again: a spoilt
+    # results.csv gets the runs' numbers back, with the findings of the sweep rules
+    with open(os.path.join(out, "results.csv"), "w") as f:
+        f.write("run,Qflux_mix\nbogus,0\n")
+    p4 = subprocess.run([sys.executable, SWEEP, "--collect", "--out", out], capture_output=True, text=True)
+    again = {row["run"]: row for row in csv.DictReader(open(os.path.join(out, "results.csv")))}
+    check(p4.returncode == 0 and sorted(again) == sorted(row["run"] for row in rows.values()) and all(
+        math.isclose(float(again[row["run"]]["Qflux_mix"]), row["Qflux_mix"], rel_tol=1e-12) and
+        again[row["run"]]["steady"] == row["steady"] for row in rows.values())
+          and "flow-rate maximum:" in p4.stdout and "Findings by the sweep rules" in open(
+              os.path.join(out, "results.md")).read(),
+          "sweep.py --collect rebuilds the CSV from the run directories, findings included (exit {})".format(
+              p4.returncode))
+    p5 = subprocess.run([sys.executable, SWEEP, "--collect", "--out", out, "--Nr", "4"], capture_output=True,
+                        text=True)
+    check(p5.returncode == 2 and "--collect runs nothing and takes --out and --publish only, not --Nr" in p5.stderr,
+          "sweep.py --collect --Nr 4: exit 2 naming the option ({})".format(p5.stderr.strip()))
     # R2-R3 on hand-made rows: m = (8 - 6) / sqrt(0.3^2 + 0.4^2) = 4 and (6.5 - 6) / 0.5 = 1;
     # the dry reference is not steady, so the choice carries its verdict (B3)
     import regime_scan

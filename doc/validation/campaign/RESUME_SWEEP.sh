@@ -15,3 +15,5 @@ nice -n 10 /usr/bin/python3 results/campaign/chute-90f630b/sweep.py --preset val
   --set C=$1 --set tangential_reduce=$2 --set coulomb=$coulomb --set seed=7241 \
   --set min_blocks=40 --set max_blocks=120 \
   --plugin $PWD/results/campaign/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr
+# the verdicts of main's aggregate.py (amendment A1) and the findings of the sweep rules
+/usr/bin/python3 examples/chute/sweep.py --collect --out results/campaign/sweep
