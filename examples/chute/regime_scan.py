@@ -138,7 +138,12 @@ def plot(rows, path):
                 ls = ":" if r["coulomb"] == "strict" else "-."
                 colour = "k" if f(r, "Nr") > 0 else "gray"
                 ax.axhline(f(r, key), color=colour, ls=ls, lw=1,
-                           label=r"$N_r$ = {:g}, no cohesion, {}".format(f(r, "Nr"), r["coulomb"]))
+                           label=r"$N_r$ = {:g}, no cohesion, {}{} (band: $\pm$ SE)".format(
+                               f(r, "Nr"), r["coulomb"], "" if r.get("steady") == "yes" else
+                               ", " + str(r.get("steady"))))
+                if math.isfinite(f(r, key + "_err")):
+                    ax.axhspan(f(r, key) - f(r, key + "_err"), f(r, key) + f(r, key + "_err"), color=colour,
+                               alpha=0.12, lw=0)
         ax.set_xscale("log")
         ax.set_xlabel(r"cohesion energy density $C\ /\ m_p g d_p^{-2}$")
         ax.set_ylabel(label)
@@ -216,10 +221,12 @@ def main(argv):
         return 1
     margins(rows)
     rows.sort(key=lambda r: (r["coulomb"], f(r, "Nr"), r["tangential_reduce"], f(r, "C")))
-    keys = ["point", "S", "Nr", "C", "tangential_reduce", "coulomb", "steady", "steady_window", "prod_trend_t",
+    for r in rows:
+        r["cohesion"] = 1 if f(r, "C") > 0 else 0
+    keys = ["point", "S", "Nr", "cohesion", "C", "tangential_reduce", "coulomb", "steady", "steady_window", "prod_trend_t",
             "prod_mu_t", "Qflux_mix", "Qflux_mix_err", "Q_over_dry", "margin", "reference", "Qflux_bulk",
             "Qflux_bulk_err", "Q_mix", "Q_mix_err", "Q_bulk", "Q_bulk_err", "h", "h_err", "v_slip",
-            "v_slip_err", "phi_mix", "phi_mix_err", "u_mix", "sigma", "sigma_err", "n_pp", "n_pl", "n_ll",
+            "v_slip_err", "phi_mix", "phi_mix_err", "u_mix", "u_mix_err", "sigma", "sigma_err", "n_pp", "n_pl", "n_ll",
             "Z_p", "mu_cell", "mu_cell_err", "rain_fraction", "flow_blocks"]
     csv_path = os.path.join(args.out, "regime_map.csv")
     with open(csv_path, "w", newline="") as fh:
