@@ -192,7 +192,28 @@ def run_params(cfg, args, nr, coh, table_c):
     return dict(preset=args.preset, cohesion=coh, np=cfg["np"], C_used=float(values["C"]) if coh and
                 values["C"] != "table" else (table_c if coh else 0.0),
                 table=os.path.abspath(args.table), table_sha256=digest,
+                plugin=os.path.abspath(args.plugin), plugin_sha256=file_sha256(args.plugin),
+                decks_sha256=decks_sha256(),
                 deck={k: v for k, v in sorted(values.items()) if k not in DRIVER_SET or k in ("Nr", "S")})
+
+
+def file_sha256(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def decks_sha256():
+    """One hash of the decks and presets this driver runs (names and contents)."""
+    h = hashlib.sha256()
+    for name in sorted(os.listdir(HERE)):
+        if name.startswith(("in.", "preset.")):
+            h.update(name.encode() + b"\0")
+            with open(os.path.join(HERE, name), "rb") as f:
+                h.update(f.read())
+    return h.hexdigest()
 
 
 def check_params(rundir, params):
@@ -209,6 +230,11 @@ def check_params(rundir, params):
     if diff:
         raise cd.UsageError("{} was run with {}; use another --out or delete that directory".format(
             rundir, ", ".join(diff)))
+    # recorded to say what made a run; a rebuilt plugin or an edited deck may resume it, with a warning
+    for key, what in (("plugin_sha256", "another plugin build"), ("decks_sha256", "other decks")):
+        if old.get(key) and old[key] != params[key]:
+            sys.stderr.write("sweep.py: warning: {} was started with {} ({} {}..., now {}...); "
+                             "it goes on with these\n".format(rundir, what, key, old[key][:12], params[key][:12]))
 
 
 class Progress:
@@ -265,6 +291,18 @@ def run_stages(stopper, cfg, args, rundir, nr, coh, params, index, total, lock):
     S = float(cfg["values"]["S"])
     name = run_name(S, nr, coh)
     tmp = os.path.join(rundir, "params.json.tmp")
+    path = os.path.join(rundir, "params.json")
+    if os.path.exists(path):
+        # the builds that started the run stay recorded; later ones are listed after them
+        with open(path) as f:
+            old = json.load(f)
+        params = dict(params, resumed_with=old.get("resumed_with", []))
+        for key in ("plugin", "plugin_sha256", "decks_sha256"):
+            if key in old:
+                params[key] = old[key]
+        now = dict(plugin_sha256=file_sha256(args.plugin), decks_sha256=decks_sha256())
+        if any(old.get(k) and old[k] != v for k, v in now.items()) and now not in params["resumed_with"]:
+            params["resumed_with"].append(now)
     with open(tmp, "w") as f:
         json.dump(params, f, indent=1, sort_keys=True)
     os.replace(tmp, os.path.join(rundir, "params.json"))

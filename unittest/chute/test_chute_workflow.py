@@ -7,6 +7,7 @@ driver, with their own defaults.
     test_chute_workflow.py BUILD_DIR
 """
 import csv
+import json
 import math
 import os
 import shutil
@@ -141,6 +142,23 @@ def main(build):
     published = list(csv.DictReader(open(pub + ".csv"))) if os.path.exists(pub + ".csv") else []
     check(len(published) == 2 and os.path.exists(os.path.join(pub, "flow_rate_vs_Nr.png")),
           "--publish copies the CSV ({} rows) and the plots".format(len(published)))
+    # params.json says which plugin and decks made a run; another build resumes with a warning
+    import hashlib
+    made = json.load(open(os.path.join(out, r["run"], "params.json")))
+    check(made.get("plugin_sha256") == hashlib.sha256(open(plugin, "rb").read()).hexdigest() and
+          len(made.get("decks_sha256", "")) == 64, "params.json records the plugin's and the decks' sha256")
+    rebuilt = os.path.join(build, "chute-test-rebuilt.so")
+    with open(rebuilt, "wb") as f:
+        f.write(open(plugin, "rb").read() + b"\0")
+    p6 = subprocess.run([sys.executable, SWEEP, "--preset", "test", "--out", out, "--lmp", lmp, "--plugin", rebuilt],
+                        capture_output=True, text=True)
+    check(p6.returncode == 0 and "was started with another plugin build" in p6.stderr and
+          "flow and production in" not in p6.stdout,
+          "a finished run called with another plugin build: a warning, nothing rerun (exit {})".format(p6.returncode))
+    kept = json.load(open(os.path.join(out, r["run"], "params.json")))
+    check(kept["plugin_sha256"] == made["plugin_sha256"] and [x["plugin_sha256"] for x in kept["resumed_with"]] ==
+          [hashlib.sha256(open(rebuilt, "rb").read()).hexdigest()],
+          "params.json keeps the build that started the run and lists the later one under resumed_with")
     # regime_scan.py --collect analyses a finished point again from its files: a
     # point whose results.csv was spoilt gets the sweep's numbers back
     scan = os.path.join(build, "chute-test-scan")
