@@ -1,0 +1,40 @@
+#!/usr/bin/python3
+"""Exit 0 when every point of the strict scan is final, so that R3 may be
+applied to the whole scan (doc/validation.md): a point is final when its run
+has finished and is steady by main's aggregate.py (amendment A1), or when it
+is the B1 rerun of a first run that was not (whatever its verdict). Otherwise
+it names the points that are not final and exits 1.
+
+    doc/validation/campaign/scan_final.py [results/campaign]
+"""
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
+import aggregate  # noqa: E402
+
+
+def main(argv):
+    campaign = argv[0] if argv else os.path.join("results", "campaign")
+    points = ["Nr0_C0_trno_strict", "Nr100_C0_trno_strict"] + [
+        "Nr100_C{}_tr{}_strict".format(c, tr) for tr in ("no", "yes") for c in (20000, 40000, 80000)]
+    waiting = []
+    for p in points:
+        run = os.path.join(campaign, "scan", p, "S10_{}_coh{}".format(p.split("_")[0], 0 if "_C0_" in p else 1))
+        rerun = os.path.isdir(os.path.join(campaign, "superseded", "scan-90f630b-max60", p))
+        if not os.path.exists(os.path.join(campaign, "scan", p, "results.csv")):
+            waiting.append(p + (" (B1 rerun running)" if rerun else " (running)"))
+            continue
+        verdict = aggregate.analyze(run)["steady"]
+        if verdict in ("accelerating", "unbalanced") and not rerun:
+            waiting.append("{} ({}: B1 rerun due)".format(p, verdict))
+    if waiting:
+        print("scan_final.py: not final: " + ", ".join(waiting))
+        return 1
+    print("scan_final.py: every strict scan point is final")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
