@@ -96,6 +96,29 @@ def choose(rows, coulomb="strict"):
     return max(cands, key=lambda r: r["margin"]) if cands else None
 
 
+def coulomb_choice(rows, best):
+    """R4 at R3's choice best: (mode, line), mode None while the liggghts point at
+    the choice or its dry reference is missing. A liggghts point that is not
+    steady has no margin: strict, the default; a reference that is not steady
+    makes the margin provisional (B3)."""
+    twin = [r for r in rows if r["coulomb"] == "liggghts" and f(r, "C") == f(best, "C") and
+            r["tangential_reduce"] == best["tangential_reduce"]]
+    if not twin:
+        return None, "choice rule R4: waiting for the liggghts point at C = {:g}, tangential_reduce {}".format(
+            f(best, "C"), best["tangential_reduce"])
+    t = twin[0]
+    if t.get("steady") != "yes":
+        return "strict", "choice rule R4: {} is {}, so it has no margin: the sweep uses coulomb strict".format(
+            t["point"], t.get("steady"))
+    if not math.isfinite(t["margin"]):
+        return None, "choice rule R4: waiting for the liggghts dry reference at N_r = {:g}".format(f(t, "Nr"))
+    mode = "liggghts" if t["margin"] > best["margin"] + 1 else "strict"
+    note = "" if t["reference"] == "yes" else "provisional (B3: the liggghts dry reference is {}); ".format(
+        t["reference"])
+    return mode, "choice rule R4: {}m(liggghts) = {:.2f} against m(strict) = {:.2f}: the sweep uses coulomb {}".format(
+        note, t["margin"], best["margin"], mode)
+
+
 def collect(out, reanalyze=False):
     """Every finished point under out, whichever call ran it; with reanalyze,
     each run's quantities and verdict are computed again from its files by this
@@ -248,12 +271,7 @@ def main(argv):
             best["point"], best["margin"], "" if best["margin"] >= 2 else "; below 2: no lubrication regime found",
             "" if best["reference"] == "yes" else
             "; provisional (B3): the dry reference is {}".format(best["reference"])))
-        twin = [r for r in rows if r["coulomb"] == "liggghts" and f(r, "C") == f(best, "C") and
-                r["tangential_reduce"] == best["tangential_reduce"] and r.get("steady") == "yes"]
-        if twin and math.isfinite(twin[0]["margin"]):
-            mode = "liggghts" if twin[0]["margin"] > best["margin"] + 1 else "strict"
-            print("choice rule R4: m(liggghts) = {:.2f} against m(strict) = {:.2f}: the sweep uses coulomb {}".format(
-                twin[0]["margin"], best["margin"], mode))
+        print(coulomb_choice(rows, best)[1])
     if args.publish:
         os.makedirs(args.publish, exist_ok=True)
         for p in (csv_path, png_path):

@@ -209,6 +209,21 @@ def main(build):
     check(math.isclose(hand[1]["margin"], 4.0, rel_tol=1e-12) and math.isclose(hand[2]["margin"], 1.0, rel_tol=1e-12)
           and best is hand[1] and best["reference"] == "unbalanced",
           "R2 margins 4 and 1 by hand, R3 picks the steady point with the larger one, its reference's verdict kept")
+    # R4 at that choice: liggghts if its margin exceeds the strict one (4) by more than 1
+    def lig(c, q, steady):
+        return dict(point(c, q, 0.3, steady), point="Nr100_C{:g}_trno_liggghts".format(c), coulomb="liggghts")
+    modes = []
+    for extra in ([], [lig(4e4, 8.0, "yes")], [lig(0, 5.0, "yes")], [lig(0, 5.0, "yes"), lig(4e4, 7.9, "yes")],
+                  [lig(0, 5.0, "yes"), lig(4e4, 7.1, "yes")], [lig(0, 5.0, "accelerating"), lig(4e4, 7.9, "yes")],
+                  [lig(0, 5.0, "yes"), lig(4e4, 9.0, "accelerating")]):
+        rows4 = [dict(r) for r in hand] + extra
+        regime_scan.margins(rows4)
+        modes.append(regime_scan.coulomb_choice(rows4, regime_scan.choose(rows4)))
+    # m(liggghts) = (7.9 - 5)/hypot(0.3, 0.3) = 6.8 > 4 + 1, (7.1 - 5)/0.42 = 4.95 < 5
+    check([m for m, _ in modes] == [None, None, None, "liggghts", "strict", "liggghts", "strict"] and
+          "provisional (B3" in modes[5][1] and "no margin" in modes[6][1],
+          "R4: waits for the point and its reference, picks liggghts beyond m + 1, strict for an unsteady point "
+          "({})".format([m for m, _ in modes]))
     print("{} passed, {} failed".format(0 if failures else 1, 1 if failures else 0))
     return 1 if failures else 0
 

@@ -3,6 +3,8 @@
 # choice: R3's (C, tangential_reduce) and R4's Coulomb semantics, both from
 # main's regime_scan.py --collect (verdicts with amendment A1). Rerun to resume.
 set -e
+# R3 and R4 judge the whole scan: wait until it is final (B1 reruns included)
+until /usr/bin/python3 doc/validation/campaign/scan_final.py --liggghts; do sleep 300; done
 map=$(/usr/bin/python3 examples/chute/regime_scan.py --collect --out results/campaign/scan)
 echo "$map" | grep "^choice rule"
 choice=$(echo "$map" | sed -n 's/^choice rule R3: Nr[0-9.]*_C\([0-9.e+]*\)_tr\([a-z]*\)_strict.*/\1 \2/p')

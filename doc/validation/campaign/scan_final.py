@@ -3,9 +3,11 @@
 applied to the whole scan (doc/validation.md): a point is final when its run
 has finished and is steady by main's aggregate.py (amendment A1), or when it
 is the B1 rerun of a first run that was not (whatever its verdict). Otherwise
-it names the points that are not final and exits 1.
+it names the points that are not final and exits 1. With --liggghts it also
+waits for what R4 needs: the coulomb liggghts point at R3's choice and the
+liggghts N_r = 0 and dry references.
 
-    doc/validation/campaign/scan_final.py [results/campaign]
+    doc/validation/campaign/scan_final.py [--liggghts] [results/campaign]
 """
 import os
 import sys
@@ -13,12 +15,33 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
+import regime_scan  # noqa: E402
 
 
 def main(argv):
+    liggghts = "--liggghts" in argv
+    argv = [a for a in argv if a != "--liggghts"]
     campaign = argv[0] if argv else os.path.join("results", "campaign")
     points = ["Nr0_C0_trno_strict", "Nr100_C0_trno_strict"] + [
         "Nr100_C{}_tr{}_strict".format(c, tr) for tr in ("no", "yes") for c in (20000, 40000, 80000)]
+    waiting = not_final(campaign, points)
+    if liggghts and not waiting:
+        rows = regime_scan.collect(os.path.join(campaign, "scan"), reanalyze=True)
+        regime_scan.margins(rows)
+        best = regime_scan.choose(rows)
+        if best is None:
+            waiting = ["R3's choice (none)"]
+        else:
+            twin = "Nr100_C{:g}_tr{}_liggghts".format(float(best["C"]), best["tangential_reduce"])
+            waiting = not_final(campaign, ["Nr0_C0_trno_liggghts", "Nr100_C0_trno_liggghts", twin])
+    if waiting:
+        print("scan_final.py: not final: " + ", ".join(waiting))
+        return 1
+    print("scan_final.py: every {}scan point is final".format("" if liggghts else "strict "))
+    return 0
+
+
+def not_final(campaign, points):
     waiting = []
     for p in points:
         run = os.path.join(campaign, "scan", p, "S10_{}_coh{}".format(p.split("_")[0], 0 if "_C0_" in p else 1))
@@ -29,11 +52,7 @@ def main(argv):
         verdict = aggregate.analyze(run)["steady"]
         if verdict in ("accelerating", "unbalanced") and not rerun:
             waiting.append("{} ({}: B1 rerun due)".format(p, verdict))
-    if waiting:
-        print("scan_final.py: not final: " + ", ".join(waiting))
-        return 1
-    print("scan_final.py: every strict scan point is final")
-    return 0
+    return waiting
 
 
 if __name__ == "__main__":
