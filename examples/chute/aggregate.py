@@ -22,6 +22,7 @@ import glob
 import json
 import math
 import os
+import re
 import sys
 import warnings
 
@@ -192,6 +193,34 @@ def analyze(rundir):
         return _analyze(rundir)
 
 
+LOOP_TIME = re.compile(r"^Loop time of (\S+) on (\d+) procs")
+CPU_USE = re.compile(r"^(\S+)% CPU use with")
+
+
+def lammps_hours(rundir):
+    """(wall, core) hours of every LAMMPS run command in the run directory's
+    sweep.log (all stages and calls): wall is the loop time, core the loop
+    time x ranks x the CPU use LAMMPS reports (below 100% while runs share
+    cores). A run killed before its end reports nothing. NaN without sweep.log."""
+    path = os.path.join(rundir, "sweep.log")
+    if not os.path.exists(path):
+        return float("nan"), float("nan")
+    wall = core = 0.0
+    pending = None
+    with open(path, errors="replace") as f:
+        for line in f:
+            m = LOOP_TIME.match(line)
+            if m:
+                pending = (float(m.group(1)), int(m.group(2)))
+                wall += pending[0]
+                continue
+            m = CPU_USE.match(line)
+            if m and pending:
+                core += pending[0] * pending[1] * float(m.group(1)) / 100.0
+                pending = None
+    return wall / 3600.0, core / 3600.0
+
+
 def _analyze(rundir):
     sysinfo = read_system(os.path.join(rundir, "system.txt"))
     lx, ly, dz, base = sysinfo["Lx"], sysinfo["Ly"], sysinfo["dz"], sysinfo["base_top"]
@@ -290,6 +319,7 @@ def _analyze(rundir):
         for k in range(n):
             wr.writerow(["{:.6g}".format(profile_cols[c][k]) if k < len(profile_cols[c]) else "nan"
                          for c in keys])
+    out["wall_hours"], out["core_hours"] = lammps_hours(rundir)
     return out
 
 

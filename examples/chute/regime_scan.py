@@ -250,7 +250,7 @@ def main(argv):
             "prod_mu_t", "Qflux_mix", "Qflux_mix_err", "Q_over_dry", "margin", "reference", "Qflux_bulk",
             "Qflux_bulk_err", "Q_mix", "Q_mix_err", "Q_bulk", "Q_bulk_err", "h", "h_err", "v_slip",
             "v_slip_err", "phi_mix", "phi_mix_err", "u_mix", "u_mix_err", "sigma", "sigma_err", "n_pp", "n_pl", "n_ll",
-            "Z_p", "mu_cell", "mu_cell_err", "rain_fraction", "flow_blocks"]
+            "Z_p", "mu_cell", "mu_cell_err", "rain_fraction", "flow_blocks", "wall_hours", "core_hours"]
     csv_path = os.path.join(args.out, "regime_map.csv")
     with open(csv_path, "w", newline="") as fh:
         w = csv.writer(fh)

@@ -122,6 +122,20 @@ def main(build):
              ("yes", float("nan"), 0.0, "unchecked")]
     check(all(aggregate.production_verdict(w, t, m) == v for w, t, m, v in cases),
           "production_verdict: beyond 3 standard errors is unbalanced, other verdicts pass through")
+    # wall and core hours: the loop times of LAMMPS' own per-stage logs (the run was not
+    # resumed, so they hold every run command), and at most 100% CPU on one rank
+    loops = cpu = 0.0
+    for stage in ("prepare", "flow", "analysis"):
+        for line in open(os.path.join(out, r["run"], "log.{}.lammps".format(stage))):
+            if line.startswith("Loop time of "):
+                loops += float(line.split()[3])
+                last = float(line.split()[3])
+            elif "% CPU use with 1 MPI tasks" in line:
+                cpu += last * float(line.split("%")[0]) / 100.0
+    check(math.isclose(r["wall_hours"], loops / 3600.0, rel_tol=1e-9) and
+          math.isclose(r["core_hours"], cpu / 3600.0, rel_tol=1e-9) and 0.0 < r["core_hours"] <= 1.01 * r["wall_hours"],
+          "wall hours = the stages' loop times ({:.3g} s), core hours = loop times x CPU use ({:.3g} s)".format(
+              r["wall_hours"] * 3600.0, r["core_hours"] * 3600.0))
     check(r["C"] == 8e4 and r["steady"] in ("yes", "unbalanced", "accelerating", "arrested"),
           "C from the table (8e4) and a steady-state verdict ({}) in the CSV".format(r["steady"]))
     for name in ("flow_rate_vs_Nr.png", "velocity_profiles.png", "mu_of_I.png", "steady_state.png",
