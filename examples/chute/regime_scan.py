@@ -12,8 +12,8 @@ apply the choice rule of doc/validation.md to the result.
 Each point is a sweep.py run in a directory of its own (resumable: run the same
 command again after a kill; SIGINT/SIGTERM stop every point). Writes
 regime_map.csv (one row per point, with standard errors and the lubrication
-margin m) and regime_map.png into --out, and with --publish DIR copies both
-there. The choice rule, fixed before the runs (doc/validation.md): among the
+margin m), regime_map.md (the same as the table of doc/validation.md) and
+regime_map.png into --out, and with --publish DIR copies them there. The choice rule, fixed before the runs (doc/validation.md): among the
 steady cohesive points, the largest m = (Q - Q_dry) / sqrt(se^2 + se_dry^2),
 Q = Qflux_mix, Q_dry the same N_r and Coulomb semantics without cohesion.
 """
@@ -138,6 +138,30 @@ def collect(out, reanalyze=False):
     return rows
 
 
+def pm(r, k, digits=2):
+    v, e = f(r, k), f(r, k + "_err")
+    if not math.isfinite(v):
+        return "-"
+    return "{:.{d}f} +- {:.{d}f}".format(v, e, d=digits) if math.isfinite(e) else "{:.{d}f}".format(v, d=digits)
+
+
+def markdown(rows):
+    """The map as the table of doc/validation.md: one row per point, errors one standard error."""
+    head = ["point", "window test (block)", "trend, mu (SE)", "verdict", "Qflux_mix", "m", "Qflux_bulk", "h", "v_s",
+            "<phi>", "mu_cell", "rain fraction", "wall-h", "core-h"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        m = f(r, "margin")
+        lines.append("| " + " | ".join([
+            r["point"], "{} ({})".format(r.get("steady_window", "?"), r.get("flow_blocks", "?")),
+            "{:+.1f}, {:+.1f}".format(f(r, "prod_trend_t"), f(r, "prod_mu_t")), r.get("steady", "?"),
+            pm(r, "Qflux_mix"), "{:+.1f}{}".format(m, "" if r.get("reference") in ("yes", "") else " (B3)")
+            if math.isfinite(m) else "-", pm(r, "Qflux_bulk"), pm(r, "h"), pm(r, "v_slip"),
+            "{:.3f}".format(f(r, "phi_mix")), pm(r, "mu_cell", 3), "{:.2f}".format(f(r, "rain_fraction")),
+            "{:.2f}".format(f(r, "wall_hours")), "{:.2f}".format(f(r, "core_hours"))]) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def plot(rows, path):
     plt = cd.plot_setup()
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
@@ -259,7 +283,10 @@ def main(argv):
             w.writerow([r.get(k, "") for k in keys])
     png_path = os.path.join(args.out, "regime_map.png")
     plot(rows, png_path)
-    print("map: " + csv_path + ", " + png_path)
+    md_path = os.path.join(args.out, "regime_map.md")
+    with open(md_path, "w") as fh:
+        fh.write(markdown(rows))
+    print("map: " + ", ".join((csv_path, md_path, png_path)))
     best = choose(rows)
     if best is None:
         steady = [r["point"] for r in rows if f(r, "C") > 0 and r["coulomb"] == "strict" and r.get("steady") == "yes"]
@@ -274,7 +301,7 @@ def main(argv):
         print(coulomb_choice(rows, best)[1])
     if args.publish:
         os.makedirs(args.publish, exist_ok=True)
-        for p in (csv_path, png_path):
+        for p in (csv_path, md_path, png_path):
             shutil.copy(p, args.publish)
     return 0
 

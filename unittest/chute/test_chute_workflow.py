@@ -193,6 +193,9 @@ def main(build):
           and mapped[0]["steady"] == r["steady"] and "choice rule R3" in p3.stdout,
           "regime_scan.py --collect recomputes a point from its run directory (exit {}, Qflux_mix {})".format(
               p3.returncode, mapped[0]["Qflux_mix"] if mapped else "-"))
+    md = open(os.path.join(scan, "regime_map.md")).read() if p3.returncode == 0 else ""
+    check("| Nr4_C80000_trno_strict | " in md and "{:.2f} +- {:.2f}".format(r["Qflux_mix"], r["Qflux_mix_err"]) in md,
+          "regime_map.md has the point's row with its flux and error")
     # sweep.py --collect analyses every finished run directory again: a spoilt
     # results.csv gets the runs' numbers back, with the findings of the sweep rules
     with open(os.path.join(out, "results.csv"), "w") as f:
