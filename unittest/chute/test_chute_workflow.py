@@ -68,6 +68,26 @@ def main(build):
     check("in.prepare: bulk-lubricant cohesion C = 2e4 from -var C" in p.stdout,
           "-var C overrides the table's cohesion, and the log says so")
 
+    # S = 10, N_r = 1000: lattice sites past neigh_modify's default 2000 per sphere,
+    # and a lattice not commensurate with W (sites cut into the walls and sit too
+    # close across the periodic y boundary). From rest, no overlap means no atom
+    # gains more than free fall gives: KE per atom <= m_max (g t)^2 / 2 at t = 10 dt
+    dense = os.path.join(build, "chute-dense")
+    shutil.rmtree(dense, ignore_errors=True)
+    os.makedirs(dense)
+    p = subprocess.run([lmp, "-in", "in.prepare", "-var", "plugin", plugin, "-var", "out", dense, "-var", "preset",
+                        "test", "-var", "S", "10", "-var", "Nr", "1000", "-var", "nbulk", "16", "-var", "dt", "2e-5",
+                        "-var", "settle_block", "2e-4", "-var", "settle_max", "2e-4", "-log", "none"],
+                       cwd=CHUTE, capture_output=True, text=True, env=env)
+    lines = p.stdout.splitlines()
+    at10 = [l.split() for k, l in enumerate(lines) if l.split()[:1] == ["10"] and "Step" in lines[k - 2]]
+    keper = float(at10[0][3]) if at10 else float("inf")
+    m_max = 1.15 ** 3    # d = 1.15 at mass 1 for d = 1
+    check(p.returncode == 0 and keper <= 0.5 * m_max * (10 * 2e-5) ** 2,
+          "in.prepare at S = 10, N_r = 1000: no neighbor overflow, no overlap (KE per atom {:.3g} after 10 steps, "
+          "free fall {:.3g}; {})".format(keper, 0.5 * m_max * (10 * 2e-5) ** 2,
+                                        ([l for l in lines if "ERROR" in l] or ["exit 0"])[0]))
+
     out = os.path.join(build, "chute-test")
     shutil.rmtree(out, ignore_errors=True)
     cmd = [sys.executable, SWEEP, "--preset", "test", "--out", out, "--lmp", lmp, "--plugin", plugin]
