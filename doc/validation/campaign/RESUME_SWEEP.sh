@@ -2,6 +2,7 @@
 # The S = 10 sweep (doc/validation.md: sweep rules, amendment B2) at the scan's
 # choice: R3's (C, tangential_reduce) and R4's Coulomb semantics, both from
 # main's regime_scan.py --collect (verdicts with amendment A1). Rerun to resume.
+# Decks of 90f630b with in.prepare of 76596ce (amendment B5: N_r = 600 prepares).
 set -e
 # R3 and R4 judge the whole scan: wait until it is final (B1 reruns included)
 until /usr/bin/python3 doc/validation/campaign/scan_final.py --liggghts; do sleep 300; done
@@ -12,7 +13,7 @@ coulomb=$(echo "$map" | sed -n 's/^choice rule R4: .*the sweep uses coulomb \([a
 if [ -z "$choice" ] || [ -z "$coulomb" ]; then echo "RESUME_SWEEP: R3 or R4 not decided yet"; exit 1; fi
 set -- $choice
 echo "RESUME_SWEEP: C = $1, tangential_reduce $2, coulomb $coulomb"
-nice -n 10 /usr/bin/python3 results/campaign/chute-90f630b/sweep.py --preset validation --parallel 2 --np 1 \
+nice -n 10 /usr/bin/python3 results/campaign/chute-90f630b-prep76596ce/sweep.py --preset validation --parallel 2 --np 1 \
   --Nr 0 20 100 300 600 --Nr-dry 100 300 600 --cohesion 1 0 --out results/campaign/sweep \
   --set C=$1 --set tangential_reduce=$2 --set coulomb=$coulomb --set seed=7241 \
   --set min_blocks=40 --set max_blocks=120 \
