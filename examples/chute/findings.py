@@ -2,7 +2,9 @@
 (sweep.py's, or its results.csv read back): a flow-rate maximum, lubrication
 at the maximum, dilation at the maximum, a <phi> minimum. Each comparison is
 a difference in combined standard errors; only runs with steady = yes take
-part, and a run that is not steady breaks each comparison it is in."""
+part, and a run that is not steady breaks each comparison it is in. With a
+realization spread {quantity: r} (amendment B6b), a run's error in that
+quantity is sqrt(se^2 + (r x)^2) for its value x."""
 
 import math
 
@@ -25,24 +27,28 @@ def label(r):
     return "N_r = {:g}{}".format(num(r, "Nr"), "" if steady(r) else " ({})".format(r.get("steady")))
 
 
-def compare(a, b, key, sign=1.0):
-    """('yes', z) if sign*(a - b) exceeds LIMIT combined standard errors, ('no', z)
-    if both are steady and it does not, ('broken', nan) if either is not steady."""
+def error(r, key, spread):
+    return math.hypot(num(r, key + "_err"), (spread or {}).get(key, 0.0) * num(r, key))
+
+
+def compare(a, b, key, sign=1.0, spread=None):
+    """('yes', z) if sign*(a - b) exceeds LIMIT combined errors, ('no', z) if both
+    are steady and it does not, ('broken', nan) if either is not steady."""
     if not (steady(a) and steady(b)):
         return "broken", float("nan")
-    se = math.hypot(num(a, key + "_err"), num(b, key + "_err"))
+    se = math.hypot(error(a, key, spread), error(b, key, spread))
     z = sign * (num(a, key) - num(b, key)) / se if se > 0 else float("nan")
     return ("yes" if z > LIMIT else "no"), z
 
 
-def extrema(series, key, sign):
+def extrema(series, key, sign, spread=None):
     """Every interior point of a series sorted by N_r, with 'yes' if it exceeds
     (sign +1) or undercuts (sign -1) both neighbours, 'no' if a steady
     comparison rules that out, 'undecided' if only a broken one is left."""
     out = []
     for k in range(1, len(series) - 1):
-        left = compare(series[k], series[k - 1], key, sign)
-        right = compare(series[k], series[k + 1], key, sign)
+        left = compare(series[k], series[k - 1], key, sign, spread)
+        right = compare(series[k], series[k + 1], key, sign, spread)
         results = (left[0], right[0])
         status = "no" if "no" in results else "yes" if results == ("yes", "yes") else "undecided"
         out.append(dict(row=series[k], status=status, z=(left[1], right[1]),
@@ -75,14 +81,14 @@ def series_of(rows, cohesive):
     return [picked[k] for k in sorted(picked)]
 
 
-def judge(rows):
+def judge(rows, spread=None):
     """The four findings: a list of (finding, verdict, lines of evidence)."""
     coh = series_of(rows, True)
     dry = {num(r, "Nr"): r for r in series_of(rows, False)}
     zero = next((r for r in coh if num(r, "Nr") == 0), None)
     found = []
 
-    maxima = extrema(coh, "Qflux_mix", +1.0)
+    maxima = extrema(coh, "Qflux_mix", +1.0, spread)
     found.append(("flow-rate maximum", overall(maxima) if maxima else "undecided",
                   [describe(c, "exceeds" if c["status"] == "yes" else "against") for c in maxima] or
                   ["fewer than three cohesive N_r"]))
@@ -94,13 +100,13 @@ def judge(rows):
         if ref is None:
             lub.append(("undecided", "no dry run at N_r = {:g}".format(num(r, "Nr"))))
         else:
-            s, z = compare(r, ref, "Qflux_mix")
+            s, z = compare(r, ref, "Qflux_mix", spread=spread)
             lub.append(("undecided" if s == "broken" else s, "{} against the dry {}: {}".format(
                 label(r), label(ref), "{:+.1f} SE".format(z) if math.isfinite(z) else "not comparable")))
         if zero is None:
             dil.append(("undecided", "no N_r = 0 run"))
         else:
-            s, z = compare(r, zero, "h")
+            s, z = compare(r, zero, "h", spread=spread)
             dil.append(("undecided" if s == "broken" else s, "h at {} against N_r = 0: {}".format(
                 label(r), "{:+.1f} SE".format(z) if math.isfinite(z) else "not comparable")))
     for name, items in (("lubrication at the maximum", lub), ("dilation at the maximum", dil)):
@@ -109,19 +115,22 @@ def judge(rows):
         else:
             found.append((name, overall([dict(status=s) for s, _ in items]), [t for _, t in items]))
 
-    minima = extrema(coh, "phi_mix", -1.0)
+    minima = extrema(coh, "phi_mix", -1.0, spread)
     found.append(("<phi> minimum", overall(minima) if minima else "undecided",
                   [describe(c, "undercuts" if c["status"] == "yes" else "against") for c in minima] or
                   ["fewer than three cohesive N_r"]))
     return found
 
 
-def report(rows):
-    """judge(rows) as text: a line per finding, its evidence indented."""
-    lines = ["Findings by the sweep rules of doc/validation.md: margins in combined standard errors, "
+def report(rows, spread=None):
+    """judge(rows, spread) as text: a line per finding, its evidence indented."""
+    used = ", ".join("{} {:g}".format(k, v) for k, v in sorted((spread or {}).items()) if v)
+    lines = ["Findings by the sweep rules of doc/validation.md: margins in combined errors ({}), "
              "more than {:g} required\n(positive: above the other run for a maximum or lubrication, "
-             "below it for a minimum):".format(LIMIT)]
-    for name, verdict, evidence in judge(rows):
+             "below it for a minimum):".format("block standard errors" if not used else
+                                              "block standard errors and realization spreads of {} of each "
+                                              "value, amendment B6b".format(used), LIMIT)]
+    for name, verdict, evidence in judge(rows, spread):
         lines.append("  {}: {}".format(name, verdict))
         lines += ["      " + e for e in evidence]
     return "\n".join(lines)

@@ -91,6 +91,9 @@ def parse_args(argv):
     p.add_argument("--throughput", type=float, default=DEFAULT_THROUGHPUT,
                    help="atom-steps per core-second for --cost (default %(default)g: the full-size "
                         "N_r = 300 cell, doc/chute.md)")
+    p.add_argument("--spread", action="append", default=[], metavar="QUANTITY=R",
+                   help="realization spread of Qflux_mix, h or phi_mix as a fraction of the value, added to "
+                        "each run's error in the findings (doc/validation.md, amendment B6b)")
     p.add_argument("--collect", action="store_true",
                    help="run nothing: analyse every finished run directory under --out again with this "
                         "aggregate.py and write the CSV, table, plots and findings (with --publish)")
@@ -459,7 +462,7 @@ def write_outputs(outdir, results, shared_zero, args):
         for r in sorted(results, key=lambda r: (-r["cohesion"], r["Nr"])):
             w.writerow(r)
     md_path = os.path.join(outdir, "results.md")
-    judged = findings.report(results)
+    judged = findings.report(results, args.spread)
     with open(md_path, "w") as f:
         f.write(aggregate.table(results))
         f.write("\n```\n" + judged + "\n```\n")
@@ -485,6 +488,17 @@ def write_outputs(outdir, results, shared_zero, args):
         print("published: " + dest, flush=True)
 
 
+def parse_spread(items):
+    spread = {}
+    for item in items:
+        name, _, value = item.partition("=")
+        if name not in ("Qflux_mix", "h", "phi_mix") or not cd.is_number(value) or not (
+                math.isfinite(float(value)) and float(value) >= 0):
+            cd.die("sweep.py", "--spread {}: give Qflux_mix, h or phi_mix = a finite fraction >= 0".format(item))
+        spread[name] = float(value)
+    return spread
+
+
 def collect_main(args):
     given = [o for o, v in (("--Nr", args.Nr), ("--Nr-dry", args.Nr_dry), ("--cohesion", args.cohesion),
                             ("--S", args.S), ("--set", args.set), ("--cost", args.cost), ("--movie", args.movie))
@@ -502,6 +516,7 @@ def collect_main(args):
 
 def main(argv):
     args = parse_args(argv)
+    args.spread = parse_spread(args.spread)
     if args.collect:
         return collect_main(args)
     try:

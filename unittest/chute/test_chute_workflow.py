@@ -233,6 +233,13 @@ def main(build):
                         text=True)
     check(p5.returncode == 2 and "--collect runs nothing and takes --out and --publish only, not --Nr" in p5.stderr,
           "sweep.py --collect --Nr 4: exit 2 naming the option ({})".format(p5.stderr.strip()))
+    p7 = subprocess.run([sys.executable, SWEEP, "--collect", "--out", out, "--spread", "h=-0.1"], capture_output=True,
+                        text=True)
+    p8 = subprocess.run([sys.executable, SWEEP, "--collect", "--out", out, "--spread", "Qflux_mix=0.25"],
+                        capture_output=True, text=True)
+    check(p7.returncode == 2 and "--spread h=-0.1" in p7.stderr and p8.returncode == 0 and
+          "realization spreads of Qflux_mix 0.25" in p8.stdout,
+          "--spread h=-0.1 is refused (exit {}), Qflux_mix=0.25 enters the findings".format(p7.returncode))
     # R2-R3 on hand-made rows: m = (8 - 6) / sqrt(0.3^2 + 0.4^2) = 4 and (6.5 - 6) / 0.5 = 1;
     # the dry reference is not steady, so the choice carries its verdict (B3)
     import regime_scan

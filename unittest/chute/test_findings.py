@@ -90,6 +90,21 @@ def main():
     check([float(r["Nr"]) for r in s] == [0, 20, 100, 300, 600] and verdicts(shared)["dilation at the maximum"]
           == "yes", "an N_r = 0 run without cohesion serves the cohesive series and dilation")
     check(verdicts(base[:2])["flow-rate maximum"] == "undecided", "two cohesive N_r: undecided")
+    # amendment B6b, a realization spread of 0.1 of the flux: N_r = 100 against 300 is
+    # 2/hypot(hypot(0.2, 0.9), hypot(0.2, 0.7)) = 1.70, no maximum; against 20 it is
+    # 3/hypot(hypot(0.2, 0.9), hypot(0.1, 0.6)) = 2.72
+    spread = {"Qflux_mix": 0.1}
+    spread_max = findings.extrema(findings.series_of(base, True), "Qflux_mix", +1.0, spread)
+    check(math.isclose(spread_max[1]["z"][1], 2.0 / math.hypot(math.hypot(0.2, 0.9), math.hypot(0.2, 0.7)),
+                       rel_tol=1e-12) and math.isclose(spread_max[1]["z"][0], 3.0 / math.hypot(
+                           math.hypot(0.2, 0.9), math.hypot(0.1, 0.6)), rel_tol=1e-12) and
+          findings.judge(base, spread)[0][1] == "no",
+          "a realization spread of 0.1 of the flux removes the maximum (margins {:.2f}, {:.2f})".format(
+              *spread_max[1]["z"]))
+    # h 4.5 against 4.0 with a spread of 0.01: 0.5/hypot(hypot(0.05, 0.045), hypot(0.05, 0.04)) = 5.4
+    check({n: v for n, v, _ in findings.judge(base, {"h": 0.01})}["dilation at the maximum"] == "yes" and
+          "realization spreads of h 0.01" in findings.report(base, {"h": 0.01}),
+          "a spread applies to its own quantity only (h: dilation stays, the flux maximum too)")
     text = findings.report(base)
     check("flow-rate maximum: yes" in text and "N_r = 100 exceeds against N_r = 20 and N_r = 300: +13.4, +7.1 SE"
           in text, "the report names the margins")
