@@ -73,20 +73,24 @@ def f(r, k):
         return float("nan")
 
 
-def margins(rows):
+def margins(rows, spread=0.0):
     """m for every cohesive point, from the dry point of its N_r and semantics;
     `reference` is that point's verdict (a margin against a reference that is
-    not steady is provisional: amendments A4, B3 of doc/validation.md)."""
+    not steady is provisional: amendments A4, B3 of doc/validation.md).
+    margin_spread adds a realization spread, a fraction of each flux, to both
+    errors (amendment B6b); R3 uses margin."""
     dry = {(f(r, "Nr"), r["coulomb"]): r for r in rows if f(r, "C") == 0}
     for r in rows:
         ref = dry.get((f(r, "Nr"), r["coulomb"]))
         r["reference"] = ref.get("steady", "") if ref is not None and f(r, "C") > 0 else ""
+        r["Q_over_dry"] = r["margin"] = r["margin_spread"] = float("nan")
         if f(r, "C") > 0 and ref is not None:
-            se = math.hypot(f(r, "Qflux_mix_err"), f(ref, "Qflux_mix_err"))
+            diff = f(r, "Qflux_mix") - f(ref, "Qflux_mix")
             r["Q_over_dry"] = f(r, "Qflux_mix") / f(ref, "Qflux_mix")
-            r["margin"] = (f(r, "Qflux_mix") - f(ref, "Qflux_mix")) / se if se > 0 else float("nan")
-        else:
-            r["Q_over_dry"] = r["margin"] = float("nan")
+            for key, extra in (("margin", 0.0), ("margin_spread", spread)):
+                se = math.hypot(math.hypot(f(r, "Qflux_mix_err"), extra * f(r, "Qflux_mix")),
+                                math.hypot(f(ref, "Qflux_mix_err"), extra * f(ref, "Qflux_mix")))
+                r[key] = diff / se if se > 0 else float("nan")
 
 
 def choose(rows, coulomb="strict"):
@@ -147,8 +151,8 @@ def pm(r, k, digits=2):
 
 def markdown(rows):
     """The map as the table of doc/validation.md: one row per point, errors one standard error."""
-    head = ["point", "window test (block)", "trend, mu (SE)", "verdict", "Qflux_mix", "m", "Qflux_bulk", "h", "v_s",
-            "<phi>", "mu_cell", "rain fraction", "wall-h", "core-h"]
+    head = ["point", "window test (block)", "trend, mu (SE)", "verdict", "Qflux_mix", "m", "m (B6b)", "Qflux_bulk",
+            "h", "v_s", "<phi>", "mu_cell", "rain fraction", "wall-h", "core-h"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         m = f(r, "margin")
@@ -156,7 +160,8 @@ def markdown(rows):
             r["point"], "{} ({})".format(r.get("steady_window", "?"), r.get("flow_blocks", "?")),
             "{:+.1f}, {:+.1f}".format(f(r, "prod_trend_t"), f(r, "prod_mu_t")), r.get("steady", "?"),
             pm(r, "Qflux_mix"), "{:+.1f}{}".format(m, "" if r.get("reference") in ("yes", "") else " (B3)")
-            if math.isfinite(m) else "-", pm(r, "Qflux_bulk"), pm(r, "h"), pm(r, "v_slip"),
+            if math.isfinite(m) else "-", "{:+.1f}".format(f(r, "margin_spread"))
+            if math.isfinite(f(r, "margin_spread")) else "-", pm(r, "Qflux_bulk"), pm(r, "h"), pm(r, "v_slip"),
             "{:.3f}".format(f(r, "phi_mix")), pm(r, "mu_cell", 3), "{:.2f}".format(f(r, "rain_fraction")),
             "{:.2f}".format(f(r, "wall_hours")), "{:.2f}".format(f(r, "core_hours"))]) + " |")
     return "\n".join(lines) + "\n"
@@ -225,6 +230,8 @@ def main(argv):
     ap.add_argument("--table", help="table file (default: sweep.py's, potentials/paper_table2.sjkr)")
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "scan"), help="default results/scan")
     ap.add_argument("--publish", metavar="DIR", help="copy regime_map.csv and regime_map.png into DIR")
+    ap.add_argument("--spread", type=float, default=0.0, metavar="R",
+                    help="realization spread of the flux as a fraction of it, for margin_spread (amendment B6b)")
     ap.add_argument("--collect", action="store_true",
                     help="run nothing: analyse every finished point under --out again (this aggregate.py), "
                          "write the map and apply the choice rule")
@@ -232,6 +239,8 @@ def main(argv):
     for item in args.set:
         if item.split("=")[0] in ("C", "tangential_reduce", "coulomb"):
             cd.die("regime_scan.py", "--set {}: the scan varies it; use --C, --tangential-reduce, --coulomb".format(item))
+    if not (math.isfinite(args.spread) and args.spread >= 0):
+        cd.die("regime_scan.py", "--spread must be a finite fraction >= 0, got {}".format(args.spread))
     if args.parallel < 1 or args.np < 1 or not math.isfinite(args.Nr) or args.Nr <= 0 or any(
             not math.isfinite(c) or c <= 0 for c in args.C):
         cd.die("regime_scan.py", "--parallel >= 1, --np >= 1, --Nr > 0 and every --C > 0 are required")
@@ -266,12 +275,12 @@ def main(argv):
     rows = collect(args.out, reanalyze=args.collect)
     if not rows:
         return 1
-    margins(rows)
+    margins(rows, args.spread)
     rows.sort(key=lambda r: (r["coulomb"], f(r, "Nr"), r["tangential_reduce"], f(r, "C")))
     for r in rows:
         r["cohesion"] = 1 if f(r, "C") > 0 else 0
     keys = ["point", "S", "Nr", "cohesion", "C", "tangential_reduce", "coulomb", "steady", "steady_window", "prod_trend_t",
-            "prod_mu_t", "Qflux_mix", "Qflux_mix_err", "Q_over_dry", "margin", "reference", "Qflux_bulk",
+            "prod_mu_t", "Qflux_mix", "Qflux_mix_err", "Q_over_dry", "margin", "margin_spread", "reference", "Qflux_bulk",
             "Qflux_bulk_err", "Q_mix", "Q_mix_err", "Q_bulk", "Q_bulk_err", "h", "h_err", "v_slip",
             "v_slip_err", "phi_mix", "phi_mix_err", "u_mix", "u_mix_err", "sigma", "sigma_err", "n_pp", "n_pl", "n_ll",
             "Z_p", "mu_cell", "mu_cell_err", "rain_fraction", "flow_blocks", "wall_hours", "core_hours"]

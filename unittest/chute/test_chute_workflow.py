@@ -248,8 +248,12 @@ def main(build):
                     tangential_reduce="no", Qflux_mix=str(q), Qflux_mix_err=str(se), steady=steady)
     hand = [point(0, 6.0, 0.4, "unbalanced"), point(4e4, 8.0, 0.3, "yes"), point(2e4, 6.5, 0.3, "yes"),
             point(8e4, 9.0, 0.3, "accelerating")]
-    regime_scan.margins(hand)
+    regime_scan.margins(hand, 0.1)
     best = regime_scan.choose(hand)
+    # with a realization spread of 0.1: (8 - 6) / hypot(hypot(0.3, 0.8), hypot(0.4, 0.6)) = 1.79
+    check(math.isclose(hand[1]["margin_spread"], 2.0 / math.hypot(math.hypot(0.3, 0.8), math.hypot(0.4, 0.6)),
+                       rel_tol=1e-12), "margin_spread adds the realization spread to both errors ({:.3f})".format(
+                           hand[1]["margin_spread"]))
     check(math.isclose(hand[1]["margin"], 4.0, rel_tol=1e-12) and math.isclose(hand[2]["margin"], 1.0, rel_tol=1e-12)
           and best is hand[1] and best["reference"] == "unbalanced",
           "R2 margins 4 and 1 by hand, R3 picks the steady point with the larger one, its reference's verdict kept")
