@@ -41,14 +41,20 @@ def read_csv(path):
     return list(csv.DictReader(open(path)))
 
 
+# how long LAMMPS ran, not what it computed: a resumed run has its own
+TIMING = ("wall_hours", "core_hours")
+
+
 def same_rows(a, b):
-    """CSV rows equal: text fields exactly, numbers to relative 1e-12."""
+    """CSV rows equal: text fields exactly, numbers to relative 1e-12 (timings aside)."""
     if a is None or b is None or len(a) != len(b):
         return False, "row count"
     for ra, rb in zip(a, b):
         if set(ra) != set(rb):
             return False, "columns"
         for k in ra:
+            if k in TIMING:
+                continue
             try:
                 x, y = float(ra[k]), float(rb[k])
             except ValueError:
