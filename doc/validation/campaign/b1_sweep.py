@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+"""Amendment B2's reruns of the sweep, with B4: once the sweep's own call has
+ended and every point is finished, each point that main's aggregate.py finds
+`unbalanced` is moved to results/campaign/superseded/sweep-first/ and run
+once more from where its production began (b1_continue.py), with min_blocks
+20 blocks after that start (at least 80) and max_blocks 40 more. Prints what
+it does; --dry-run only prints. Rerun to resume.
+
+    doc/validation/campaign/b1_sweep.py [--dry-run] [--campaign DIR] SWEEP_ARGS...
+
+SWEEP_ARGS are the sweep's own (RESUME_SWEEP's) sweep.py options other than
+--Nr, --Nr-dry, --cohesion, --parallel, min_blocks and max_blocks.
+"""
+import glob
+import json
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
+sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
+import aggregate  # noqa: E402
+import chute_driver as cd  # noqa: E402
+
+POINTS = ["S10_Nr{}_coh1".format(n) for n in (0, 20, 100, 300, 600)] + \
+    ["S10_Nr{}_coh0".format(n) for n in (100, 300, 600)]
+
+
+def main(argv):
+    dry = "--dry-run" in argv
+    sweep_args = [a for a in argv if a != "--dry-run"]
+    campaign = os.path.join("results", "campaign")
+    if "--campaign" in sweep_args:
+        k = sweep_args.index("--campaign")
+        campaign = sweep_args[k + 1]
+        del sweep_args[k:k + 2]
+    sweep = os.path.join(campaign, "sweep")
+    first_dir = os.path.join(campaign, "superseded", "sweep-first")
+    decks = os.path.join(campaign, "chute-90f630b-prep76596ce")
+    plugin = sweep_args[sweep_args.index("--plugin") + 1]
+    lmp = sweep_args[sweep_args.index("--lmp") + 1]
+    for point in POINTS:
+        run, first = os.path.join(sweep, point), os.path.join(first_dir, point)
+        source = first
+        if not os.path.isdir(first):
+            if not os.path.exists(os.path.join(run, "analysis.done")):
+                print("b1_sweep.py: {} has not finished".format(point))
+                return 1
+            verdict = aggregate.analyze(run)["steady"]
+            print("b1_sweep.py: {}: {}".format(point, verdict))
+            if verdict != "unbalanced":
+                continue
+            if dry:
+                source = run
+            else:
+                os.makedirs(first_dir, exist_ok=True)
+                os.rename(run, first)
+        start = aggregate.analyze(source)["flow_blocks"]
+        lo = max(int(start) + 20, 80)
+        nr, coh = point.split("_")[1][2:], point.split("coh")[1]
+        cmd = [sys.executable, os.path.join(decks, "sweep.py"), "--preset", "validation", "--np", "1", "--Nr", nr,
+               "--cohesion", coh, "--out", sweep] + sweep_args + [
+                   "--set", "min_blocks={}".format(lo), "--set", "max_blocks={}".format(lo + 40)]
+        print("b1_sweep.py: {} again from block {}, min_blocks {}, max_blocks {}".format(point, start, lo, lo + 40))
+        if dry:
+            print("  " + " ".join(cmd))
+            continue
+        if not os.path.isdir(run):
+            subprocess.run([sys.executable, os.path.join(HERE, "b1_continue.py"), first, run, "--lmp", lmp,
+                            "--plugin", plugin, "--decks", decks], check=True)
+        with open(os.path.join(campaign, "b1_sweep.log"), "a") as log:
+            # a killed b1_sweep.py takes its sweep.py (and so LAMMPS) with it
+            rc = subprocess.run(["nice", "-n", "10"] + cmd, stdout=log, stderr=subprocess.STDOUT,
+                                preexec_fn=cd.die_with_parent).returncode
+        if rc != 0:
+            print("b1_sweep.py: {} failed (exit {}), see {}".format(point, rc, os.path.join(campaign, "b1_sweep.log")))
+            return rc
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
