@@ -37,7 +37,7 @@ def main(argv):
         print("| {} | {} ({}) | ".format(name, a["steady"], a["flow_blocks"]) + " | ".join(
             "{:.3f} +- {:.3f}".format(a[q], a[q + "_err"]) for q in QUANTITIES) + " | {:.3f} |".format(a["wall_hours"]))
     ok = [a for a in rows if a["steady"] == "yes"]
-    print("\n{} runs, {} steady".format(len(rows), len(ok)))
+    print("\n{} runs, {} steady:\n".format(len(rows), len(ok)))
     if len(ok) < 2:
         return 1
     for q in QUANTITIES:
