@@ -63,10 +63,28 @@ def overall(cands):
     return "no"
 
 
+def margin_text(z):
+    return "{:+.1f}".format(z) if math.isfinite(z) else "not comparable"
+
+
 def describe(c, what):
     lo, hi = c["neighbours"]
-    zs = ", ".join("{:+.1f}".format(z) if math.isfinite(z) else "not comparable" for z in c["z"])
+    zs = ", ".join(margin_text(z) for z in c["z"])
     return "{} {} against {} and {}: {} SE".format(label(c["row"]), what, label(lo), label(hi), zs)
+
+
+def extremum_finding(name, cands, what):
+    """A maximum or minimum finding from extrema(): verdict and evidence."""
+    if not cands:
+        return name, "undecided", ["fewer than three cohesive N_r"]
+    return name, overall(cands), [describe(c, what if c["status"] == "yes" else "is compared") for c in cands]
+
+
+def pairwise(a, b, key, spread, text):
+    """One comparison at a maximum as (status, evidence); broken is undecided."""
+    s, z = compare(a, b, key, spread=spread)
+    return ("undecided" if s == "broken" else s), "{}: {}".format(text, margin_text(z) + (
+        " SE" if math.isfinite(z) else ""))
 
 
 def series_of(rows, cohesive):
@@ -89,9 +107,7 @@ def judge(rows, spread=None):
     found = []
 
     maxima = extrema(coh, "Qflux_mix", +1.0, spread)
-    found.append(("flow-rate maximum", overall(maxima) if maxima else "undecided",
-                  [describe(c, "exceeds" if c["status"] == "yes" else "against") for c in maxima] or
-                  ["fewer than three cohesive N_r"]))
+    found.append(extremum_finding("flow-rate maximum", maxima, "exceeds"))
     at = [c["row"] for c in maxima if c["status"] == "yes"]
 
     lub, dil = [], []
@@ -100,25 +116,18 @@ def judge(rows, spread=None):
         if ref is None:
             lub.append(("undecided", "no dry run at N_r = {:g}".format(num(r, "Nr"))))
         else:
-            s, z = compare(r, ref, "Qflux_mix", spread=spread)
-            lub.append(("undecided" if s == "broken" else s, "{} against the dry {}: {}".format(
-                label(r), label(ref), "{:+.1f} SE".format(z) if math.isfinite(z) else "not comparable")))
+            lub.append(pairwise(r, ref, "Qflux_mix", spread, "{} against the dry {}".format(label(r), label(ref))))
         if zero is None:
             dil.append(("undecided", "no N_r = 0 run"))
         else:
-            s, z = compare(r, zero, "h", spread=spread)
-            dil.append(("undecided" if s == "broken" else s, "h at {} against N_r = 0: {}".format(
-                label(r), "{:+.1f} SE".format(z) if math.isfinite(z) else "not comparable")))
+            dil.append(pairwise(r, zero, "h", spread, "h at {} against N_r = 0".format(label(r))))
     for name, items in (("lubrication at the maximum", lub), ("dilation at the maximum", dil)):
         if not items:
             found.append((name, "no maximum", []))
         else:
             found.append((name, overall([dict(status=s) for s, _ in items]), [t for _, t in items]))
 
-    minima = extrema(coh, "phi_mix", -1.0, spread)
-    found.append(("<phi> minimum", overall(minima) if minima else "undecided",
-                  [describe(c, "undercuts" if c["status"] == "yes" else "against") for c in minima] or
-                  ["fewer than three cohesive N_r"]))
+    found.append(extremum_finding("<phi> minimum", extrema(coh, "phi_mix", -1.0, spread), "undercuts"))
     return found
 
 

@@ -13,8 +13,9 @@ Each point is a sweep.py run in a directory of its own (resumable: run the same
 command again after a kill; SIGINT/SIGTERM stop every point). Writes
 regime_map.csv (one row per point, with standard errors and the lubrication
 margin m), regime_map.md (the same as the table of doc/validation.md) and
-regime_map.png into --out, and with --publish DIR copies them there. The choice rule, fixed before the runs (doc/validation.md): among the
-steady cohesive points, the largest m = (Q - Q_dry) / sqrt(se^2 + se_dry^2),
+regime_map.png into --out, and with --publish DIR copies them there. The
+choice rule, fixed before the runs (doc/validation.md): among the steady
+cohesive points, the largest m = (Q - Q_dry) / sqrt(se^2 + se_dry^2),
 Q = Qflux_mix, Q_dry the same N_r and Coulomb semantics without cohesion.
 """
 
@@ -149,19 +150,21 @@ def pm(r, k, digits=2):
     return "{:.{d}f} +- {:.{d}f}".format(v, e, d=digits) if math.isfinite(e) else "{:.{d}f}".format(v, d=digits)
 
 
+def signed(r, k, note=""):
+    return "{:+.1f}{}".format(f(r, k), note) if math.isfinite(f(r, k)) else "-"
+
+
 def markdown(rows):
     """The map as the table of doc/validation.md: one row per point, errors one standard error."""
     head = ["point", "window test (block)", "trend, mu (SE)", "verdict", "Qflux_mix", "m", "m (B6b)", "Qflux_bulk",
             "h", "v_s", "<phi>", "mu_cell", "rain fraction", "wall-h", "core-h"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in rows:
-        m = f(r, "margin")
+        provisional = "" if r.get("reference") in ("yes", "") else " (B3)"
         lines.append("| " + " | ".join([
             r["point"], "{} ({})".format(r.get("steady_window", "?"), r.get("flow_blocks", "?")),
             "{:+.1f}, {:+.1f}".format(f(r, "prod_trend_t"), f(r, "prod_mu_t")), r.get("steady", "?"),
-            pm(r, "Qflux_mix"), "{:+.1f}{}".format(m, "" if r.get("reference") in ("yes", "") else " (B3)")
-            if math.isfinite(m) else "-", "{:+.1f}".format(f(r, "margin_spread"))
-            if math.isfinite(f(r, "margin_spread")) else "-", pm(r, "Qflux_bulk"), pm(r, "h"), pm(r, "v_slip"),
+            pm(r, "Qflux_mix"), signed(r, "margin", provisional), signed(r, "margin_spread"), pm(r, "Qflux_bulk"), pm(r, "h"), pm(r, "v_slip"),
             "{:.3f}".format(f(r, "phi_mix")), pm(r, "mu_cell", 3), "{:.2f}".format(f(r, "rain_fraction")),
             "{:.2f}".format(f(r, "wall_hours")), "{:.2f}".format(f(r, "core_hours"))]) + " |")
     return "\n".join(lines) + "\n"
@@ -229,7 +232,7 @@ def main(argv):
     ap.add_argument("--lmp", help="LAMMPS executable (default: sweep.py's, build/lmp)")
     ap.add_argument("--table", help="table file (default: sweep.py's, potentials/paper_table2.sjkr)")
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "scan"), help="default results/scan")
-    ap.add_argument("--publish", metavar="DIR", help="copy regime_map.csv and regime_map.png into DIR")
+    ap.add_argument("--publish", metavar="DIR", help="copy regime_map.csv, .md and .png into DIR")
     ap.add_argument("--spread", type=float, default=0.0, metavar="R",
                     help="realization spread of the flux as a fraction of it, for margin_spread (amendment B6b)")
     ap.add_argument("--collect", action="store_true",

@@ -299,11 +299,11 @@ def run_stages(stopper, cfg, args, rundir, nr, coh, params, index, total, lock):
         # the builds that started the run stay recorded; later ones are listed after them
         with open(path) as f:
             old = json.load(f)
+        now = {k: params[k] for k in ("plugin_sha256", "decks_sha256")}
         params = dict(params, resumed_with=old.get("resumed_with", []))
         for key in ("plugin", "plugin_sha256", "decks_sha256"):
             if key in old:
                 params[key] = old[key]
-        now = dict(plugin_sha256=file_sha256(args.plugin), decks_sha256=decks_sha256())
         if any(old.get(k) and old[k] != v for k, v in now.items()) and now not in params["resumed_with"]:
             params["resumed_with"].append(now)
     with open(tmp, "w") as f:
@@ -492,8 +492,7 @@ def parse_spread(items):
     spread = {}
     for item in items:
         name, _, value = item.partition("=")
-        if name not in ("Qflux_mix", "h", "phi_mix") or not cd.is_number(value) or not (
-                math.isfinite(float(value)) and float(value) >= 0):
+        if name not in ("Qflux_mix", "h", "phi_mix") or not cd.is_number(value) or float(value) < 0:
             cd.die("sweep.py", "--spread {}: give Qflux_mix, h or phi_mix = a finite fraction >= 0".format(item))
         spread[name] = float(value)
     return spread

@@ -10,11 +10,10 @@ set -e
 p=$1
 C=results/campaign
 first=$C/superseded/scan-90f630b-max60/$p
-c=$(echo "$p" | sed -n 's/^Nr[0-9.]*_C\([0-9.e+]*\)_tr\([a-z]*\)_\([a-z]*\)$/\1/p')
-tr=$(echo "$p" | sed -n 's/^Nr[0-9.]*_C\([0-9.e+]*\)_tr\([a-z]*\)_\([a-z]*\)$/\2/p')
-coulomb=$(echo "$p" | sed -n 's/^Nr[0-9.]*_C\([0-9.e+]*\)_tr\([a-z]*\)_\([a-z]*\)$/\3/p')
-nr=$(echo "$p" | sed -n 's/^Nr\([0-9.]*\)_.*/\1/p')
-if [ -z "$c" ] || [ -z "$nr" ]; then echo "RESUME_B1_POINT: $p is not a scan point name"; exit 2; fi
+# Nr<N_r>_C<C>_tr<tangential_reduce>_<coulomb>
+set -- $(echo "$p" | sed -n 's/^Nr\([0-9.]*\)_C\([0-9.e+]*\)_tr\([a-z]*\)_\([a-z]*\)$/\1 \2 \3 \4/p')
+if [ $# -ne 4 ]; then echo "RESUME_B1_POINT: $p is not a scan point name"; exit 2; fi
+nr=$1 c=$2 tr=$3 coulomb=$4
 # a reference (C = 0) runs without cohesion, as regime_scan.py runs it
 if [ "$c" = 0 ]; then coh=0; cset=""; else coh=1; cset="--set C=$c"; fi
 run=S10_Nr${nr}_coh${coh}

@@ -9,10 +9,10 @@ set -e
 p=$1
 C=results/campaign
 first=$C/superseded/scanS5-first/$p
-c=$(echo "$p" | sed -n 's/^Nr[0-9.]*_C\([0-9.e+]*\)_tr\([a-z]*\)_strict$/\1/p')
-tr=$(echo "$p" | sed -n 's/^Nr[0-9.]*_C\([0-9.e+]*\)_tr\([a-z]*\)_strict$/\2/p')
-nr=$(echo "$p" | sed -n 's/^Nr\([0-9.]*\)_.*/\1/p')
-if [ -z "$c" ] || [ -z "$nr" ]; then echo "RESUME_S5_B1: $p is not an S = 5 scan point name"; exit 2; fi
+# Nr<N_r>_C<C>_tr<tangential_reduce>_strict
+set -- $(echo "$p" | sed -n 's/^Nr\([0-9.]*\)_C\([0-9.e+]*\)_tr\([a-z]*\)_strict$/\1 \2 \3/p')
+if [ $# -ne 3 ]; then echo "RESUME_S5_B1: $p is not an S = 5 scan point name"; exit 2; fi
+nr=$1 c=$2 tr=$3
 if [ "$c" = 0 ]; then coh=0; cset=""; else coh=1; cset="--set C=$c"; fi
 run=S5_Nr${nr}_coh${coh}
 if [ ! -d "$first" ]; then

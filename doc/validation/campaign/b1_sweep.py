@@ -42,21 +42,20 @@ def main(argv):
     lmp = sweep_args[sweep_args.index("--lmp") + 1]
     for point in POINTS:
         run, first = os.path.join(sweep, point), os.path.join(first_dir, point)
-        source = first
-        if not os.path.isdir(first):
+        if os.path.isdir(first):
+            start = aggregate.analyze(first)["flow_blocks"]
+        else:
             if not os.path.exists(os.path.join(run, "analysis.done")):
                 print("b1_sweep.py: {} has not finished".format(point))
                 return 1
-            verdict = aggregate.analyze(run)["steady"]
-            print("b1_sweep.py: {}: {}".format(point, verdict))
-            if verdict != "unbalanced":
+            result = aggregate.analyze(run)
+            print("b1_sweep.py: {}: {}".format(point, result["steady"]))
+            if result["steady"] != "unbalanced":
                 continue
-            if dry:
-                source = run
-            else:
+            start = result["flow_blocks"]
+            if not dry:
                 os.makedirs(first_dir, exist_ok=True)
                 os.rename(run, first)
-        start = aggregate.analyze(source)["flow_blocks"]
         lo = max(int(start) + 20, 80)
         nr, coh = point.split("_")[1][2:], point.split("coh")[1]
         cmd = [sys.executable, os.path.join(decks, "sweep.py"), "--preset", "validation", "--np", "1", "--Nr", nr,
