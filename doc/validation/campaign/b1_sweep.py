@@ -9,7 +9,9 @@ it does; --dry-run only prints. Rerun to resume.
     doc/validation/campaign/b1_sweep.py [--dry-run] [--campaign DIR] SWEEP_ARGS...
 
 SWEEP_ARGS are the sweep's own (RESUME_SWEEP's) sweep.py options other than
---Nr, --Nr-dry, --cohesion, --parallel, min_blocks and max_blocks.
+--Nr, --Nr-dry, --cohesion, --parallel, min_blocks and max_blocks. With
+`--S 5` among them it reruns the S = 5 sweep's points (results/campaign/sweepS5,
+first runs in superseded/sweepS5-first/).
 """
 import glob
 import json
@@ -23,8 +25,14 @@ sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
 import chute_driver as cd  # noqa: E402
 
-POINTS = ["S10_Nr{}_coh1".format(n) for n in (0, 20, 100, 300, 600)] + \
-    ["S10_Nr{}_coh0".format(n) for n in (100, 300, 600)]
+# per scale: the sweep's cohesive and dry N_r (doc/validation.md) and its directory
+SWEEPS = {"10": ((0, 20, 100, 300, 600), (100, 300, 600), "sweep"),
+          "5": ((0, 10, 25, 50, 100, 200), (25, 100, 200), "sweepS5")}
+
+
+def points(S):
+    cohesive, dry, _ = SWEEPS[S]
+    return ["S{}_Nr{}_coh1".format(S, n) for n in cohesive] + ["S{}_Nr{}_coh0".format(S, n) for n in dry]
 
 
 def main(argv):
@@ -35,12 +43,16 @@ def main(argv):
         k = sweep_args.index("--campaign")
         campaign = sweep_args[k + 1]
         del sweep_args[k:k + 2]
-    sweep = os.path.join(campaign, "sweep")
-    first_dir = os.path.join(campaign, "superseded", "sweep-first")
+    S = sweep_args[sweep_args.index("--S") + 1] if "--S" in sweep_args else "10"
+    if S not in SWEEPS:
+        print("b1_sweep.py: --S {} has no sweep (10 or 5)".format(S))
+        return 2
+    sweep = os.path.join(campaign, SWEEPS[S][2])
+    first_dir = os.path.join(campaign, "superseded", SWEEPS[S][2] + "-first")
     decks = os.path.join(campaign, "chute-90f630b-prep76596ce")
     plugin = sweep_args[sweep_args.index("--plugin") + 1]
     lmp = sweep_args[sweep_args.index("--lmp") + 1]
-    for point in POINTS:
+    for point in points(S):
         run, first = os.path.join(sweep, point), os.path.join(first_dir, point)
         if os.path.isdir(first):
             start = aggregate.analyze(first)["flow_blocks"]
@@ -68,12 +80,13 @@ def main(argv):
         if not os.path.isdir(run):
             subprocess.run([sys.executable, os.path.join(HERE, "b1_continue.py"), first, run, "--lmp", lmp,
                             "--plugin", plugin, "--decks", decks], check=True)
-        with open(os.path.join(campaign, "b1_sweep.log"), "a") as log:
+        log_path = os.path.join(campaign, "b1_{}.log".format(SWEEPS[S][2]))
+        with open(log_path, "a") as log:
             # a killed b1_sweep.py takes its sweep.py (and so LAMMPS) with it
             rc = subprocess.run(["nice", "-n", "10"] + cmd, stdout=log, stderr=subprocess.STDOUT,
                                 preexec_fn=cd.die_with_parent).returncode
         if rc != 0:
-            print("b1_sweep.py: {} failed (exit {}), see {}".format(point, rc, os.path.join(campaign, "b1_sweep.log")))
+            print("b1_sweep.py: {} failed (exit {}), see {}".format(point, rc, log_path))
             return rc
     return 0
 

@@ -5,9 +5,10 @@ has finished and is steady by main's aggregate.py (amendment A1), or when it
 is the B1 rerun of a first run that was not (whatever its verdict). Otherwise
 it names the points that are not final and exits 1. With --liggghts it also
 waits for what R4 needs: the coulomb liggghts point at R3's choice and the
-liggghts N_r = 0 and dry references.
+liggghts N_r = 0 and dry references. --S 5 judges the S = 5 scan (plan "S = 5
+under the final protocol": N_r = 25, C = 1e4, 2e4, 4e4; R4 not repeated).
 
-    doc/validation/campaign/scan_final.py [--liggghts] [results/campaign]
+    doc/validation/campaign/scan_final.py [--S 5] [--liggghts] [results/campaign]
 """
 import os
 import sys
@@ -17,36 +18,52 @@ sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
 import regime_scan  # noqa: E402
 
+# per scale: the scan's N_r, its bond strengths, its directory and where B1 keeps first runs
+SCALES = {
+    10: (100, (20000, 40000, 80000), "scan", os.path.join("superseded", "scan-90f630b-max60")),
+    5: (25, (10000, 20000, 40000), "scanS5", os.path.join("superseded", "scanS5-first")),
+}
+
 
 def main(argv):
     liggghts = "--liggghts" in argv
     argv = [a for a in argv if a != "--liggghts"]
+    S = 10
+    if "--S" in argv:
+        k = argv.index("--S")
+        S = int(argv[k + 1]) if k + 1 < len(argv) and argv[k + 1].isdigit() else 0
+        del argv[k:k + 2]
+    if S not in SCALES or (liggghts and S != 10):
+        print("scan_final.py: --S takes 10 or 5, and --liggghts only S = 10 (R4 is not repeated at S = 5)")
+        return 2
+    nr, bonds, scan, first = SCALES[S]
     campaign = argv[0] if argv else os.path.join("results", "campaign")
-    points = ["Nr0_C0_trno_strict", "Nr100_C0_trno_strict"] + [
-        "Nr100_C{}_tr{}_strict".format(c, tr) for tr in ("no", "yes") for c in (20000, 40000, 80000)]
-    waiting = not_final(campaign, points)
+    points = ["Nr0_C0_trno_strict", "Nr{}_C0_trno_strict".format(nr)] + [
+        "Nr{}_C{}_tr{}_strict".format(nr, c, tr) for tr in ("no", "yes") for c in bonds]
+    waiting = not_final(campaign, S, scan, first, points)
     if liggghts and not waiting:
-        rows = regime_scan.collect(os.path.join(campaign, "scan"), reanalyze=True)
+        rows = regime_scan.collect(os.path.join(campaign, scan), reanalyze=True)
         regime_scan.margins(rows)
         best = regime_scan.choose(rows)
         if best is None:
             waiting = ["R3's choice (none)"]
         else:
-            twin = "Nr100_C{:g}_tr{}_liggghts".format(float(best["C"]), best["tangential_reduce"])
-            waiting = not_final(campaign, ["Nr0_C0_trno_liggghts", "Nr100_C0_trno_liggghts", twin])
+            twin = "Nr{}_C{:g}_tr{}_liggghts".format(nr, float(best["C"]), best["tangential_reduce"])
+            waiting = not_final(campaign, S, scan, first,
+                                ["Nr0_C0_trno_liggghts", "Nr{}_C0_trno_liggghts".format(nr), twin])
     if waiting:
         print("scan_final.py: not final: " + ", ".join(waiting))
         return 1
-    print("scan_final.py: every {}scan point is final".format("" if liggghts else "strict "))
+    print("scan_final.py: every {}S = {} scan point is final".format("" if liggghts else "strict ", S))
     return 0
 
 
-def not_final(campaign, points):
+def not_final(campaign, S, scan, first, points):
     waiting = []
     for p in points:
-        run = os.path.join(campaign, "scan", p, "S10_{}_coh{}".format(p.split("_")[0], 0 if "_C0_" in p else 1))
-        rerun = os.path.isdir(os.path.join(campaign, "superseded", "scan-90f630b-max60", p))
-        if not os.path.exists(os.path.join(campaign, "scan", p, "results.csv")):
+        run = os.path.join(campaign, scan, p, "S{}_{}_coh{}".format(S, p.split("_")[0], 0 if "_C0_" in p else 1))
+        rerun = os.path.isdir(os.path.join(campaign, first, p))
+        if not os.path.exists(os.path.join(campaign, scan, p, "results.csv")):
             waiting.append(p + (" (B1 rerun running)" if rerun else " (running)"))
             continue
         verdict = aggregate.analyze(run)["steady"]
