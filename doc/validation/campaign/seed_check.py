@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+"""The seed check of doc/validation.md: the sweep reruns the scan's
+intermediate N_r (S = 10: 100, S = 5: 25) with another seed, cohesive at the
+scan's choice and dry, and the two runs of each pair should differ by less
+than 2 combined block errors (the rule written before the runs). Amendment
+B6b adds that the same check with the spread between preparations (r = 0.185
+for Qflux_mix, 0.026 for h, none for phi_mix) tests whether B6a's N_r = 0
+spread holds at that N_r. Prints, per pair and quantity, both values, the
+difference and the two margins. Both runs are analysed by main's
+aggregate.py; a pair with a run that is not steady (`yes`) is not compared.
+
+    doc/validation/campaign/seed_check.py [--S 5] [results/campaign]
+"""
+import json
+import math
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
+import aggregate  # noqa: E402
+
+SPREAD = {"Qflux_mix": 0.185, "h": 0.026, "phi_mix": 0.0}  # B6b
+SCALES = {"10": (100, "sweep", "scan"), "5": (25, "sweepS5", "scanS5")}
+
+
+def margins(a, b, q, r):
+    """(difference b - a, in combined block errors, in combined errors with the spread r)."""
+    d = b[q] - a[q]
+    block = math.hypot(a[q + "_err"], b[q + "_err"])
+    spread = math.sqrt(block ** 2 + (r * a[q]) ** 2 + (r * b[q]) ** 2)
+    return d, d / block, d / spread
+
+
+def scan_twin(scan, run):
+    """The scan point that the sweep run repeats with another seed."""
+    with open(os.path.join(run, "params.json")) as f:
+        p = json.load(f)
+    deck, coh = p["deck"], p["cohesion"]
+    name = "Nr{:g}_C{:g}_tr{}_{}".format(float(deck["Nr"]), float(deck["C"]) if coh else 0.0,
+                                         deck["tangential_reduce"] if coh else "no", deck["coulomb"])
+    return os.path.join(scan, name, os.path.basename(run)), deck["seed"]
+
+
+def main(argv):
+    S = "10"
+    if "--S" in argv:
+        k = argv.index("--S")
+        S = argv[k + 1] if k + 1 < len(argv) else ""
+        del argv[k:k + 2]
+    if S not in SCALES:
+        print("seed_check.py: --S takes 10 or 5")
+        return 2
+    nr, sweep, scan = SCALES[S]
+    campaign = argv[0] if argv else os.path.join("results", "campaign")
+    status = 0
+    for coh in (1, 0):
+        run = os.path.join(campaign, sweep, "S{}_Nr{}_coh{}".format(S, nr, coh))
+        if not os.path.exists(os.path.join(run, "analysis.done")):
+            print("seed_check.py: {} has not finished".format(run))
+            status = 1
+            continue
+        twin, seed = scan_twin(os.path.join(campaign, scan), run)
+        if not os.path.exists(os.path.join(twin, "analysis.done")):
+            print("seed_check.py: its scan twin {} has not finished".format(twin))
+            status = 1
+            continue
+        a, b = aggregate.analyze(twin), aggregate.analyze(run)
+        print("{} (seed {}, {}) against {} ({}):".format(run, seed, b["steady"], twin, a["steady"]))
+        if a["steady"] != "yes" or b["steady"] != "yes":
+            print("  not compared: both runs must be steady")
+            continue
+        for q, r in SPREAD.items():
+            d, m_block, m_spread = margins(a, b, q, r)
+            print("  {}: scan {:.4g} +- {:.2g}, sweep {:.4g} +- {:.2g}; difference {:+.3g} = {:+.1f} block errors "
+                  "({}){}".format(q, a[q], a[q + "_err"], b[q], b[q + "_err"], d, m_block,
+                                  "within 2" if abs(m_block) < 2 else "not within 2",
+                                  ", {:+.1f} with B6b's spread".format(m_spread) if r else ""))
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
