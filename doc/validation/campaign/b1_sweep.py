@@ -13,8 +13,6 @@ SWEEP_ARGS are the sweep's own (RESUME_SWEEP's) sweep.py options other than
 `--S 5` among them it reruns the S = 5 sweep's points (results/campaign/sweepS5,
 first runs in superseded/sweepS5-first/).
 """
-import glob
-import json
 import os
 import subprocess
 import sys
@@ -24,15 +22,11 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
 sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
 import chute_driver as cd  # noqa: E402
-
-# per scale: the sweep's cohesive and dry N_r (doc/validation.md) and its directory
-SWEEPS = {"10": ((0, 20, 100, 300, 600), (100, 300, 600), "sweep"),
-          "5": ((0, 10, 25, 50, 100, 200), (25, 100, 200), "sweepS5")}
+from layout import SCALES, run_name, scale  # noqa: E402
 
 
 def points(S):
-    cohesive, dry, _ = SWEEPS[S]
-    return ["S{}_Nr{}_coh1".format(S, n) for n in cohesive] + ["S{}_Nr{}_coh0".format(S, n) for n in dry]
+    return [run_name(S, n, 1) for n in SCALES[S]["cohesive"]] + [run_name(S, n, 0) for n in SCALES[S]["dry"]]
 
 
 def main(argv):
@@ -43,12 +37,13 @@ def main(argv):
         k = sweep_args.index("--campaign")
         campaign = sweep_args[k + 1]
         del sweep_args[k:k + 2]
-    S = sweep_args[sweep_args.index("--S") + 1] if "--S" in sweep_args else "10"
-    if S not in SWEEPS:
-        print("b1_sweep.py: --S {} has no sweep (10 or 5)".format(S))
+    # --S stays among the sweep's arguments
+    S = scale(sweep_args, remove=False)
+    if S is None:
+        print("b1_sweep.py: --S takes 10 or 5")
         return 2
-    sweep = os.path.join(campaign, SWEEPS[S][2])
-    first_dir = os.path.join(campaign, "superseded", SWEEPS[S][2] + "-first")
+    sweep = os.path.join(campaign, SCALES[S]["sweep"])
+    first_dir = os.path.join(campaign, "superseded", SCALES[S]["sweep"] + "-first")
     decks = os.path.join(campaign, "chute-90f630b-prep76596ce")
     plugin = sweep_args[sweep_args.index("--plugin") + 1]
     lmp = sweep_args[sweep_args.index("--lmp") + 1]
@@ -80,7 +75,7 @@ def main(argv):
         if not os.path.isdir(run):
             subprocess.run([sys.executable, os.path.join(HERE, "b1_continue.py"), first, run, "--lmp", lmp,
                             "--plugin", plugin, "--decks", decks], check=True)
-        log_path = os.path.join(campaign, "b1_{}.log".format(SWEEPS[S][2]))
+        log_path = os.path.join(campaign, "b1_{}.log".format(SCALES[S]["sweep"]))
         with open(log_path, "a") as log:
             # a killed b1_sweep.py takes its sweep.py (and so LAMMPS) with it
             rc = subprocess.run(["nice", "-n", "10"] + cmd, stdout=log, stderr=subprocess.STDOUT,

@@ -44,8 +44,8 @@ def main(argv):
         vals = [a[q] for a in ok]
         mean, sd = statistics.mean(vals), statistics.stdev(vals)
         med = statistics.median(a[q + "_err"] for a in ok)
-        print("- {}: mean {:.4g}, SD {:.3g} ({:.1f}% of the mean), median block error {:.3g}: SD/error {:.1f} -> {}".format(
-            q, mean, sd, 100 * sd / mean, med, sd / med,
+        print("- {}: mean {:.4g}, SD {:.3g} ({:.1f}% of the mean), median block error {:.3g}: "
+              "SD/error {:.1f} -> {}".format(q, mean, sd, 100 * sd / mean, med, sd / med,
             "B6b applies, r = {:.3f}".format(sd / mean) if sd > 2 * med else "block errors stand"))
     return 0
 

@@ -17,26 +17,17 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.a
 sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
 import regime_scan  # noqa: E402
-
-# per scale: the scan's N_r, its bond strengths, its directory and where B1 keeps first runs
-SCALES = {
-    10: (100, (20000, 40000, 80000), "scan", os.path.join("superseded", "scan-90f630b-max60")),
-    5: (25, (10000, 20000, 40000), "scanS5", os.path.join("superseded", "scanS5-first")),
-}
+from layout import SCALES, run_name, scale  # noqa: E402
 
 
 def main(argv):
     liggghts = "--liggghts" in argv
     argv = [a for a in argv if a != "--liggghts"]
-    S = 10
-    if "--S" in argv:
-        k = argv.index("--S")
-        S = int(argv[k + 1]) if k + 1 < len(argv) and argv[k + 1].isdigit() else 0
-        del argv[k:k + 2]
-    if S not in SCALES or (liggghts and S != 10):
+    S = scale(argv)
+    if S is None or (liggghts and S != "10"):
         print("scan_final.py: --S takes 10 or 5, and --liggghts only S = 10 (R4 is not repeated at S = 5)")
         return 2
-    nr, bonds, scan, first = SCALES[S]
+    nr, bonds, scan, first = (SCALES[S][k] for k in ("scan_nr", "bonds", "scan", "scan_first"))
     campaign = argv[0] if argv else os.path.join("results", "campaign")
     points = ["Nr0_C0_trno_strict", "Nr{}_C0_trno_strict".format(nr)] + [
         "Nr{}_C{}_tr{}_strict".format(nr, c, tr) for tr in ("no", "yes") for c in bonds]
@@ -61,7 +52,7 @@ def main(argv):
 def not_final(campaign, S, scan, first, points):
     waiting = []
     for p in points:
-        run = os.path.join(campaign, scan, p, "S{}_{}_coh{}".format(S, p.split("_")[0], 0 if "_C0_" in p else 1))
+        run = os.path.join(campaign, scan, p, run_name(S, p.split("_")[0][2:], 0 if "_C0_" in p else 1))
         rerun = os.path.isdir(os.path.join(campaign, first, p))
         if not os.path.exists(os.path.join(campaign, scan, p, "results.csv")):
             waiting.append(p + (" (B1 rerun running)" if rerun else " (running)"))

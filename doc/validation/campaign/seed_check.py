@@ -12,24 +12,16 @@ aggregate.py; a pair with a run that is not steady (`yes`) is not compared.
     doc/validation/campaign/seed_check.py [--S 5] [results/campaign]
 """
 import json
-import math
 import os
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
+import findings  # noqa: E402
+from layout import SCALES, run_name, scale  # noqa: E402
 
 SPREAD = {"Qflux_mix": 0.185, "h": 0.026, "phi_mix": 0.0}  # B6b
-SCALES = {"10": (100, "sweep", "scan"), "5": (25, "sweepS5", "scanS5")}
-
-
-def margins(a, b, q, r):
-    """(difference b - a, in combined block errors, in combined errors with the spread r)."""
-    d = b[q] - a[q]
-    block = math.hypot(a[q + "_err"], b[q + "_err"])
-    spread = math.sqrt(block ** 2 + (r * a[q]) ** 2 + (r * b[q]) ** 2)
-    return d, d / block, d / spread
 
 
 def scan_twin(scan, run):
@@ -43,19 +35,15 @@ def scan_twin(scan, run):
 
 
 def main(argv):
-    S = "10"
-    if "--S" in argv:
-        k = argv.index("--S")
-        S = argv[k + 1] if k + 1 < len(argv) else ""
-        del argv[k:k + 2]
-    if S not in SCALES:
+    S = scale(argv)
+    if S is None:
         print("seed_check.py: --S takes 10 or 5")
         return 2
-    nr, sweep, scan = SCALES[S]
+    nr, sweep, scan = (SCALES[S][k] for k in ("scan_nr", "sweep", "scan"))
     campaign = argv[0] if argv else os.path.join("results", "campaign")
     status = 0
     for coh in (1, 0):
-        run = os.path.join(campaign, sweep, "S{}_Nr{}_coh{}".format(S, nr, coh))
+        run = os.path.join(campaign, sweep, run_name(S, nr, coh))
         if not os.path.exists(os.path.join(run, "analysis.done")):
             print("seed_check.py: {} has not finished".format(run))
             status = 1
@@ -71,9 +59,10 @@ def main(argv):
             print("  not compared: both runs must be steady")
             continue
         for q, r in SPREAD.items():
-            d, m_block, m_spread = margins(a, b, q, r)
+            # sweep minus scan, in combined errors without and with the spread
+            m_block, m_spread = (findings.compare(b, a, q, spread=spread)[1] for spread in (None, {q: r}))
             print("  {}: scan {:.4g} +- {:.2g}, sweep {:.4g} +- {:.2g}; difference {:+.3g} = {:+.1f} block errors "
-                  "({}){}".format(q, a[q], a[q + "_err"], b[q], b[q + "_err"], d, m_block,
+                  "({}){}".format(q, a[q], a[q + "_err"], b[q], b[q + "_err"], b[q] - a[q], m_block,
                                   "within 2" if abs(m_block) < 2 else "not within 2",
                                   ", {:+.1f} with B6b's spread".format(m_spread) if r else ""))
     return status

@@ -1,0 +1,27 @@
+"""Where the campaign keeps each scale's regime scan and sweep, and which
+points they hold (doc/validation.md), for the campaign scripts."""
+import os
+
+SCALES = {
+    "10": dict(scan="scan", scan_first=os.path.join("superseded", "scan-90f630b-max60"), scan_nr=100,
+               bonds=(20000, 40000, 80000), sweep="sweep", cohesive=(0, 20, 100, 300, 600), dry=(100, 300, 600)),
+    "5": dict(scan="scanS5", scan_first=os.path.join("superseded", "scanS5-first"), scan_nr=25,
+              bonds=(10000, 20000, 40000), sweep="sweepS5", cohesive=(0, 10, 25, 50, 100, 200), dry=(25, 100, 200)),
+}
+
+
+def run_name(S, nr, cohesion):
+    """A run directory's name, as sweep.py gives it."""
+    return "S{}_Nr{:g}_coh{}".format(S, float(nr), cohesion)
+
+
+def scale(argv, remove=True):
+    """The value of --S in argv ('10' without it; None if it names no scale),
+    taken out of argv unless remove is False."""
+    if "--S" not in argv:
+        return "10"
+    k = argv.index("--S")
+    S = argv[k + 1] if k + 1 < len(argv) else None
+    if remove:
+        del argv[k:k + 2]
+    return S if S in SCALES else None
