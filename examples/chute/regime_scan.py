@@ -105,7 +105,12 @@ def coulomb_choice(rows, best):
     """R4 at R3's choice best: (mode, line), mode None while the liggghts point at
     the choice or its dry reference is missing. A liggghts point that is not
     steady has no margin: strict, the default; a reference that is not steady
-    makes the margin provisional (B3)."""
+    makes the margin provisional (B3). R4 is a rule of the S = 10 scan only;
+    another scale uses its choice."""
+    scale = f(best, "S")
+    if math.isfinite(scale) and scale != 10:
+        return None, "choice rule R4: not applied at S = {:g} (the S = 10 scan's Coulomb semantics hold, " \
+            "doc/validation.md)".format(scale)
     twin = [r for r in rows if r["coulomb"] == "liggghts" and f(r, "C") == f(best, "C") and
             r["tangential_reduce"] == best["tangential_reduce"]]
     if not twin:

@@ -272,6 +272,11 @@ def main(build):
           "provisional (B3" in modes[5][1] and "no margin" in modes[6][1],
           "R4: waits for the point and its reference, picks liggghts beyond m + 1, strict for an unsteady point "
           "({})".format([m for m, _ in modes]))
+    # R4 belongs to the S = 10 scan: at S = 5 it names the scale instead of waiting for liggghts points
+    rows5 = [dict(r, S="5") for r in hand]
+    regime_scan.margins(rows5)
+    mode5, line5 = regime_scan.coulomb_choice(rows5, regime_scan.choose(rows5))
+    check(mode5 is None and "not applied at S = 5" in line5, "R4 at S = 5: {}".format(line5))
     print("{} passed, {} failed".format(0 if failures else 1, 1 if failures else 0))
     return 1 if failures else 0
 
