@@ -68,7 +68,8 @@ if(LAMMPS_EXECUTABLE AND EXISTS /usr/bin/python3 AND NOT GRANLUBE_SANITIZE)
   set_tests_properties(chute.resume PROPERTIES LABELS workflow ENVIRONMENT "${_mpi_env}" TIMEOUT 900)
 endif()
 
-# the sweep's decision rules (a maximum, lubrication, dilation, a <phi> minimum) on hand-made rows
+# the sweep's decision rules (a maximum, lubrication, dilation, a <phi> minimum, amendment C's
+# trends) on hand-made rows
 if(EXISTS /usr/bin/python3)
   add_test(NAME chute.findings COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/chute/test_findings.py)
   set_tests_properties(chute.findings PROPERTIES LABELS unit)

@@ -4,12 +4,16 @@ at the maximum, dilation at the maximum, a <phi> minimum. Each comparison is
 a difference in combined standard errors; only runs with steady = yes take
 part, and a run that is not steady breaks each comparison it is in. With a
 realization spread {quantity: r} (amendment B6b), a run's error in that
-quantity is sqrt(se^2 + (r x)^2) for its value x."""
+quantity is sqrt(se^2 + (r x)^2) for its value x. trends() judges the study's
+other findings by amendment C: coverage, contacts, the rms velocity and the
+dry series."""
 
 import math
 
 # "by more than 2 combined standard errors" (doc/validation.md, sweep rules)
 LIMIT = 2.0
+# what the rules compare and amendment B6a's ensemble measures without lubricant
+SPREAD_QUANTITIES = ("Qflux_mix", "h", "phi_mix", "u_mix", "u_bulk", "dv_bulk", "n_pp", "Z_p")
 
 
 def num(r, k):
@@ -131,6 +135,120 @@ def judge(rows, spread=None):
     return found
 
 
+def step(a, b, key, spread=None):
+    """(b - a) of one consecutive step of a series in combined errors; nan if an
+    error is missing. Equal values with zero errors are no change."""
+    diff = num(b, key) - num(a, key)
+    se = math.hypot(error(a, key, spread), error(b, key, spread))
+    if not math.isfinite(se):
+        return float("nan")
+    return diff / se if se > 0 else (0.0 if diff == 0 else math.copysign(float("inf"), diff))
+
+
+def slope_change(series, key, spread=None):
+    """(slope over the last interval - slope over the first) in combined errors,
+    each slope per unit N_r with the errors of its two ends (amendment C)."""
+    def slope(a, b):
+        dn = num(b, "Nr") - num(a, "Nr")
+        return ((num(b, key) - num(a, key)) / dn,
+                math.hypot(error(a, key, spread), error(b, key, spread)) / dn)
+    (s1, e1), (s2, e2) = slope(series[0], series[1]), slope(series[-2], series[-1])
+    se = math.hypot(e1, e2)
+    return (s2 - s1) / se if se > 0 else float("nan")
+
+
+def monotonic(series, key, sign, spread=None):
+    """Amendment C's "rises" (sign +1) or "falls" (-1) over a series of steady runs:
+    no consecutive step goes the other way by more than LIMIT combined errors, and
+    the last point is beyond the first by more than LIMIT. (status, evidence)."""
+    if len(series) < 2:
+        return "undecided", "{}: fewer than two steady N_r".format(key)
+    zs = [sign * step(a, b, key, spread) for a, b in zip(series, series[1:])]
+    end = sign * step(series[0], series[-1], key, spread)
+    if any(math.isnan(z) for z in zs + [end]):
+        status = "undecided"
+    elif any(z < -LIMIT for z in zs) or not end > LIMIT:
+        status = "no"
+    else:
+        status = "yes"
+    return status, "{} {} from N_r = {:g} to {:g}: steps {} SE, end to end {}".format(
+        key, "rises" if sign > 0 else "falls", num(series[0], "Nr"), num(series[-1], "Nr"),
+        ", ".join(margin_text(z) for z in zs), margin_text(end))
+
+
+def curvature(series, key, sign, what, spread=None):
+    """sign -1: the slope over the last interval is below the first's by more than
+    LIMIT (levels off); sign +1: above it (rises faster)."""
+    if len(series) < 3:
+        return "undecided", "{}: fewer than three steady N_r".format(key)
+    z = sign * slope_change(series, key, spread)
+    return ("yes" if z > LIMIT else "no" if math.isfinite(z) else "undecided"), \
+        "{} {}: last slope against the first {} SE".format(key, what, margin_text(z))
+
+
+def combined(name, parts):
+    """A finding from its parts: no if a part is no, yes if all are yes."""
+    statuses = [s for s, _ in parts]
+    verdict = "no" if "no" in statuses else "yes" if all(s == "yes" for s in statuses) else "undecided"
+    return name, verdict, [t for _, t in parts]
+
+
+def trends(rows, spread=None):
+    """The study's other findings by amendment C (doc/validation.md): a list of
+    (finding, verdict, lines of evidence). Trends use the steady runs only and
+    name the others; the rms-velocity maximum uses the maximum rule."""
+    coh_all, dry_all = series_of(rows, True), series_of(rows, False)
+    coh, dry = [r for r in coh_all if steady(r)], [r for r in dry_all if steady(r)]
+    left_out = lambda series: [label(r) for r in series if not steady(r)]
+    found = []
+
+    # the study's u of bulk, lubricant and mixture nearly coincide; here the light
+    # lubricant rattles, so the bulk's and the mixture's are judged both
+    flux_max = [c["row"] for c in extrema(coh_all, "Qflux_mix", +1.0, spread) if c["status"] == "yes"]
+    parts, anywhere = [], []
+    for key in ("u_mix", "u_bulk"):
+        u_max = extrema(coh_all, key, +1.0, spread)
+        at = [c for c in u_max if c["row"] in flux_max]
+        parts.append((overall(at) if at else "no", "; ".join(
+            "{}: {}".format(key, describe(c, "exceeds" if c["status"] == "yes" else "is compared")) for c in at)))
+        anywhere.append("{} maximum anywhere: {}".format(key, overall(u_max) if u_max else "undecided") + "".join(
+            "; " + describe(c, "exceeds") for c in u_max if c["status"] == "yes"))
+    if flux_max:
+        found.append(combined("rms velocity maximum at the flow-rate maximum", parts))
+    else:
+        found.append(("rms velocity maximum at the flow-rate maximum", "no maximum", anywhere))
+
+    lubricated = [r for r in coh if num(r, "Nr") > 0]
+    below_one = ("undecided", "fewer than one steady lubricated N_r")
+    if lubricated:
+        top = max(lubricated, key=lambda r: num(r, "sigma"))
+        z = (1.0 - num(top, "sigma")) / error(top, "sigma", spread) if error(top, "sigma", spread) > 0 else \
+            float("nan")
+        below_one = ("yes" if z > LIMIT else "no" if math.isfinite(z) else "undecided",
+                     "largest sigma {:.3g} at {}: below 1 by {} SE".format(num(top, "sigma"), label(top),
+                                                                       margin_text(z)))
+    found.append(combined("sigma rises, levels off, stays below 1", [
+        monotonic(coh, "sigma", +1.0, spread), curvature(coh, "sigma", -1.0, "levels off", spread), below_one]))
+
+    found.append(combined("n_pp falls", [monotonic(coh, "n_pp", -1.0, spread)]))
+    found.append(combined("n_pl rises and levels off", [
+        monotonic(coh, "n_pl", +1.0, spread), curvature(coh, "n_pl", -1.0, "levels off", spread)]))
+    found.append(combined("n_ll rises, faster at high N_r", [
+        monotonic(coh, "n_ll", +1.0, spread), curvature(coh, "n_ll", +1.0, "rises faster", spread)]))
+    zp = combined("Z_p rises", [monotonic(coh, "Z_p", +1.0, spread)])
+    if coh and math.isfinite(num(coh[-1], "S")):
+        zp[2].append("Z_p at {}: {:.3g} of 4 S^2".format(label(coh[-1]), num(coh[-1], "Z_p") / (
+            4 * num(coh[-1], "S") ** 2)))
+    found.append(zp)
+
+    found.append(combined("without cohesion: flux, thickness and bulk velocity rise", [
+        monotonic(dry, key, +1.0, spread) for key in ("Qflux_mix", "h", "dv_bulk")]))
+    for name, series in (("cohesive", coh_all), ("dry", dry_all)):
+        if left_out(series):
+            found.append(("(not steady, left out of the {} trends)".format(name), "-", left_out(series)))
+    return found
+
+
 def report(rows, spread=None):
     """judge(rows, spread) as text: a line per finding, its evidence indented."""
     used = ", ".join("{} {:g}".format(k, v) for k, v in sorted((spread or {}).items()) if v)
@@ -138,8 +256,13 @@ def report(rows, spread=None):
              "more than {:g} required\n(positive: above the other run for a maximum or lubrication, "
              "below it for a minimum):".format("block standard errors" if not used else
                                               "block standard errors and realization spreads of {} of each "
-                                              "value, amendment B6b".format(used), LIMIT)]
+                                              "value, amendments B6b and C".format(used), LIMIT)]
     for name, verdict, evidence in judge(rows, spread):
+        lines.append("  {}: {}".format(name, verdict))
+        lines += ["      " + e for e in evidence]
+    lines.append("The study's other findings by amendment C (trends over the steady runs, margins positive in "
+                 "the stated direction;\na consecutive step the other way by more than {:g} fails):".format(LIMIT))
+    for name, verdict, evidence in trends(rows, spread):
         lines.append("  {}: {}".format(name, verdict))
         lines += ["      " + e for e in evidence]
     return "\n".join(lines)

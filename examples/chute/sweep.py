@@ -92,8 +92,9 @@ def parse_args(argv):
                    help="atom-steps per core-second for --cost (default %(default)g: the full-size "
                         "N_r = 300 cell, doc/chute.md)")
     p.add_argument("--spread", action="append", default=[], metavar="QUANTITY=R",
-                   help="realization spread of Qflux_mix, h or phi_mix as a fraction of the value, added to "
-                        "each run's error in the findings (doc/validation.md, amendment B6b)")
+                   help="realization spread of a quantity the findings compare ({}) as a fraction of the "
+                        "value, added to each run's error there (doc/validation.md, amendments B6b and C)".format(
+                            ", ".join(findings.SPREAD_QUANTITIES)))
     p.add_argument("--collect", action="store_true",
                    help="run nothing: analyse every finished run directory under --out again with this "
                         "aggregate.py and write the CSV, table, plots and findings (with --publish)")
@@ -492,8 +493,9 @@ def parse_spread(items):
     spread = {}
     for item in items:
         name, _, value = item.partition("=")
-        if name not in ("Qflux_mix", "h", "phi_mix") or not cd.is_number(value) or float(value) < 0:
-            cd.die("sweep.py", "--spread {}: give Qflux_mix, h or phi_mix = a finite fraction >= 0".format(item))
+        if name not in findings.SPREAD_QUANTITIES or not cd.is_number(value) or float(value) < 0:
+            cd.die("sweep.py", "--spread {}: give one of {} = a finite fraction >= 0".format(
+                item, ", ".join(findings.SPREAD_QUANTITIES)))
         spread[name] = float(value)
     return spread
 

@@ -108,7 +108,100 @@ def main():
     text = findings.report(base)
     check("flow-rate maximum: yes" in text and "N_r = 100 exceeds against N_r = 20 and N_r = 300: +13.4, +7.1 SE"
           in text, "the report names the margins")
+    trend_checks(check)
     return check.exit_status()
+
+
+def trow(nr, coh, steady="yes", **values):
+    """A row for amendment C's trends: every quantity given as (value, error)."""
+    r = dict(Nr=str(nr), cohesion=str(coh), S="10", steady=steady)
+    for key, (value, err) in values.items():
+        r[key], r[key + "_err"] = str(value), str(err)
+    return r
+
+
+def trend_verdicts(rows, spread=None):
+    return {name: v for name, v, _ in findings.trends(rows, spread)}
+
+
+def trend_checks(check):
+    # the study's picture at S = 10, all steady: errors 0.01 on sigma, 1 on the counts
+    def coh(nr, sigma, n_pp, n_pl, n_ll, z_p, **extra):
+        return trow(nr, 1, sigma=(sigma, 0.01 if nr else 0.0), n_pp=(n_pp, 1.0), n_pl=(n_pl, 1.0),
+                    n_ll=(n_ll, 1.0), Z_p=(z_p, 0.5), **extra)
+    study = [coh(0, 0.0, 80, 0, 0, 2), coh(20, 0.2, 60, 400, 5, 60), coh(100, 0.5, 30, 1500, 20, 200),
+             coh(300, 0.8, 10, 3000, 100, 330), coh(600, 0.9, 3, 3300, 2000, 380)]
+    v = trend_verdicts(study)
+    check(v["sigma rises, levels off, stays below 1"] == "yes" and v["n_pp falls"] == "yes" and
+          v["n_pl rises and levels off"] == "yes" and v["n_ll rises, faster at high N_r"] == "yes" and
+          v["Z_p rises"] == "yes", "the study's coverage and contact trends: all yes ({})".format(v))
+    # sigma's first slope 0.2/20 = 0.01 +- 0.01/20, its last 0.1/300 +- hypot(0.01, 0.01)/300:
+    # (0.01 - 1/3000) / hypot(5e-4, 4.714e-5) = 19.25 combined errors of leveling off
+    z = -findings.slope_change(findings.series_of(study, True), "sigma")
+    check(math.isclose(z, (0.01 - 0.1 / 300) / math.hypot(0.01 / 20, math.hypot(0.01, 0.01) / 300), rel_tol=1e-12),
+          "sigma levels off by 19.25 combined errors of the two slopes ({:.3f})".format(z))
+    # a linear sigma does not level off; one that ends at 0.99 +- 0.01 is not below 1 by more than 2
+    linear = [dict(r) for r in study]
+    for r, s in zip(linear, (0.0, 0.02, 0.1, 0.3, 0.6)):
+        r["sigma"] = str(s)
+    check(trend_verdicts(linear)["sigma rises, levels off, stays below 1"] == "no", "sigma linear in N_r: no")
+    check(trend_verdicts(changed(study, 4, sigma=0.99))["sigma rises, levels off, stays below 1"] == "no",
+          "sigma 0.99 +- 0.01: not below 1 by more than 2")
+    # a step the other way by exactly 2 combined errors is allowed, by a hair more it fails:
+    # n_pp 30 +- 0.375 then 31.25 +- 0.5 is 1.25/0.625 = 2 exactly
+    edge = changed(changed(study, 2, n_pp=30, n_pp_err=0.375), 3, n_pp=31.25, n_pp_err=0.5)
+    check(trend_verdicts(edge)["n_pp falls"] == "yes", "n_pp rising by exactly 2 combined errors: still falls")
+    check(trend_verdicts(changed(edge, 3, n_pp=31.2501))["n_pp falls"] == "no",
+          "n_pp rising by 2.0002 combined errors: does not fall")
+    # n_ll linear, or n_pl still accelerating, fail their curvature
+    check(trend_verdicts(changed(study, 4, n_ll=200))["n_ll rises, faster at high N_r"] == "no" and
+          trend_verdicts(changed(study, 4, n_pl=9000))["n_pl rises and levels off"] == "no",
+          "n_ll that slows down and n_pl that speeds up fail")
+    # a point that is not steady is left out of the trends and named: without the falling
+    # step at N_r = 300, sigma rises again
+    bad = changed(changed(study, 3, sigma=0.95), 3, steady="accelerating")
+    found = findings.trends(bad)
+    check(trend_verdicts(bad)["sigma rises, levels off, stays below 1"] == "yes" and
+          any(n.startswith("(not steady") and e == ["N_r = 300 (accelerating)"] for n, _, e in found),
+          "an accelerating point leaves the trends and is named")
+    # a realization spread of 0.5 of n_pp (amendment C) makes 80 -> 3 still a fall, but 80 -> 60
+    # is (80 - 60)/hypot(hypot(1, 40), hypot(1, 30)) = 0.40, and the end 77/hypot(40.0, 1.8) = 1.92 is no fall
+    spread = {"n_pp": 0.5}
+    short = study[:2] + [changed(study, 4, n_pp=3)[4]]
+    check(trend_verdicts(short, spread)["n_pp falls"] == "no" and trend_verdicts(short)["n_pp falls"] == "yes",
+          "the spread of n_pp turns a fall of 77 counts into no fall")
+    # a spread enters the slopes too: with 0.4 of n_pl the first slope is 20 +- hypot(1, 160)/20 = 8.0,
+    # the last 1 +- hypot(1200, 1320)/300 = 5.95, so it levels off by 19/9.97 = 1.91 only; the rise
+    # itself still passes (end to end 3300/1320 = 2.5)
+    check(trend_verdicts(study, {"n_pl": 0.4})["n_pl rises and levels off"] == "no",
+          "a spread of 0.4 of n_pl leaves its leveling off within 2 combined errors")
+    # Z_p's share of 4 S^2 is reported: 380 / 400
+    zp = next(e for n, _, e in found if n == "Z_p rises")
+    check(any("0.95 of 4 S^2" in line for line in zp), "Z_p against 4 S^2 ({})".format(zp))
+
+    # the rms velocity maximum: at the flux maximum (N_r = 100) for both u, or not
+    def flow(nr, coh, q, u_mix, u_bulk, steady="yes"):
+        return trow(nr, coh, steady, Qflux_mix=(q, 0.1), u_mix=(u_mix, 0.01), u_bulk=(u_bulk, 0.01))
+    peak = [flow(0, 1, 5, 0.3, 0.3), flow(20, 1, 6, 0.35, 0.33), flow(100, 1, 9, 0.5, 0.45), flow(300, 1, 7, 0.4, 0.4)]
+    check(trend_verdicts(peak)["rms velocity maximum at the flow-rate maximum"] == "yes",
+          "u_mix and u_bulk peak with the flux: yes")
+    off = changed(peak, 1, u_bulk=0.6)    # u_bulk's maximum moves to N_r = 20
+    check(trend_verdicts(off)["rms velocity maximum at the flow-rate maximum"] == "no",
+          "u_bulk peaking at another N_r: no")
+    flat = changed(peak, 2, Qflux_mix=6.05)
+    found = findings.trends(flat)
+    check(trend_verdicts(flat)["rms velocity maximum at the flow-rate maximum"] == "no maximum" and
+          any("u_mix maximum anywhere: yes" in line for n, _, e in found for line in e),
+          "without a flux maximum: no maximum, and u's own maximum is reported")
+
+    # without cohesion: flux, h and bulk velocity all rise over N_r = 0 and the dry runs
+    def dry(nr, q, h, dv, coh=0):
+        return trow(nr, coh, Qflux_mix=(q, 0.1), h=(h, 0.02), dv_bulk=(dv, 0.01))
+    dries = [dry(0, 5, 3.6, 0.6, coh=1), dry(100, 6, 3.7, 0.7), dry(300, 8, 4.0, 0.9), dry(600, 12, 4.6, 1.2)]
+    name = "without cohesion: flux, thickness and bulk velocity rise"
+    check(trend_verdicts(dries)[name] == "yes" and trend_verdicts(changed(dries, 2, h=3.5))[name] == "no",
+          "the dry series rises; a thinner layer at N_r = 300 (-10 SE) breaks it")
+    check(trend_verdicts(dries[:1])[name] == "undecided", "only N_r = 0: undecided")
 
 
 if __name__ == "__main__":

@@ -3,7 +3,8 @@
 N_r = 0 cell. Analyses each run with main's aggregate.py and prints, for
 Qflux_mix, h and phi_mix, every run, the mean and sample standard deviation
 over the steady ones, the median block error, and whether B6b applies (SD
-more than twice the median block error) with r = SD / mean.
+more than twice the median block error) with r = SD / mean; then the same
+for the quantities of amendment C's trends that exist without lubricant.
 
     doc/validation/campaign/ensemble.py [results/campaign]
 """
@@ -17,6 +18,8 @@ sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
 
 QUANTITIES = ("Qflux_mix", "h", "phi_mix")
+# amendment C's trend quantities that N_r = 0 has (sigma, n_pl, n_ll are zero there)
+TREND_QUANTITIES = ("u_mix", "u_bulk", "dv_bulk", "n_pp", "Z_p")
 
 
 def main(argv):
@@ -40,14 +43,20 @@ def main(argv):
     print("\n{} runs, {} steady:\n".format(len(rows), len(ok)))
     if len(ok) < 2:
         return 1
-    for q in QUANTITIES:
+    spreads(ok, QUANTITIES)
+    print("\nAmendment C's trend quantities:\n")
+    spreads(ok, TREND_QUANTITIES)
+    return 0
+
+
+def spreads(ok, quantities):
+    for q in quantities:
         vals = [a[q] for a in ok]
         mean, sd = statistics.mean(vals), statistics.stdev(vals)
         med = statistics.median(a[q + "_err"] for a in ok)
         print("- {}: mean {:.4g}, SD {:.3g} ({:.1f}% of the mean), median block error {:.3g}: "
               "SD/error {:.1f} -> {}".format(q, mean, sd, 100 * sd / mean, med, sd / med,
             "B6b applies, r = {:.3f}".format(sd / mean) if sd > 2 * med else "block errors stand"))
-    return 0
 
 
 if __name__ == "__main__":
