@@ -21,4 +21,5 @@ nice -n 19 /usr/bin/python3 $C/chute-90f630b-prep76596ce/sweep.py --preset valid
   --set min_blocks=40 --set max_blocks=120 $args
 # amendment B2's reruns of unbalanced points, from where their production began (B4)
 nice -n 19 /usr/bin/python3 doc/validation/campaign/b1_sweep.py $args
-/usr/bin/python3 examples/chute/sweep.py --collect --out $C/sweepS5 --spread Qflux_mix=0.185 --spread h=0.026
+/usr/bin/python3 examples/chute/sweep.py --collect --out $C/sweepS5 --spread Qflux_mix=0.185 --spread h=0.026 \
+  --spread u_mix=0.106 --spread u_bulk=0.106 --spread dv_bulk=0.168 --spread n_pp=0.266 --spread Z_p=0.279

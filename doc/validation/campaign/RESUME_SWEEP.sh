@@ -23,5 +23,6 @@ nice -n 10 /usr/bin/python3 results/campaign/chute-90f630b-prep76596ce/sweep.py 
   --set C=$1 --set tangential_reduce=$2 --set coulomb=$coulomb --set seed=7241 \
   --plugin $PWD/results/campaign/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr
 # the verdicts of main's aggregate.py (amendment A1) and the findings of the sweep rules,
-# with the realization spreads of amendment B6b (doc/validation/campaign/ensemble.py)
-/usr/bin/python3 examples/chute/sweep.py --collect --out results/campaign/sweep --spread Qflux_mix=0.185 --spread h=0.026
+# with the realization spreads of amendments B6b and C (doc/validation/campaign/ensemble.py)
+/usr/bin/python3 examples/chute/sweep.py --collect --out results/campaign/sweep --spread Qflux_mix=0.185 --spread h=0.026 \
+  --spread u_mix=0.106 --spread u_bulk=0.106 --spread dv_bulk=0.168 --spread n_pp=0.266 --spread Z_p=0.279
