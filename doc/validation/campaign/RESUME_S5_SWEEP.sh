@@ -16,9 +16,12 @@ set -- $choice
 echo "RESUME_S5_SWEEP: C = $1, tangential_reduce $2, coulomb strict"
 args="--S 5 --set dt=4e-5 --set C=$1 --set tangential_reduce=$2 --set coulomb=strict --set seed=4928459
   --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
-nice -n 19 /usr/bin/python3 $C/chute-90f630b-prep76596ce/sweep.py --preset validation --parallel 1 --np 1 \
-  --Nr 0 10 25 50 100 200 --Nr-dry 25 100 200 --cohesion 1 0 --out $C/sweepS5 \
-  --set min_blocks=40 --set max_blocks=120 $args
+# once every point has its first run, the sweep call would refuse the reruns' directories
+if ! /usr/bin/python3 doc/validation/campaign/b1_sweep.py --first-pass-done --S 5; then
+  nice -n 19 /usr/bin/python3 $C/chute-90f630b-prep76596ce/sweep.py --preset validation --parallel 1 --np 1 \
+    --Nr 0 10 25 50 100 200 --Nr-dry 25 100 200 --cohesion 1 0 --out $C/sweepS5 \
+    --set min_blocks=40 --set max_blocks=120 $args
+fi
 # amendment B2's reruns of unbalanced points, from where their production began (B4)
 nice -n 19 /usr/bin/python3 doc/validation/campaign/b1_sweep.py $args
 /usr/bin/python3 examples/chute/sweep.py --collect --out $C/sweepS5 --spread Qflux_mix=0.185 --spread h=0.026 \

@@ -13,11 +13,14 @@ coulomb=$(echo "$map" | sed -n 's/^choice rule R4: .*the sweep uses coulomb \([a
 if [ -z "$choice" ] || [ -z "$coulomb" ]; then echo "RESUME_SWEEP: R3 or R4 not decided yet"; exit 1; fi
 set -- $choice
 echo "RESUME_SWEEP: C = $1, tangential_reduce $2, coulomb $coulomb"
-nice -n 10 /usr/bin/python3 results/campaign/chute-90f630b-prep76596ce/sweep.py --preset validation --parallel 2 --np 1 \
-  --Nr 0 20 100 300 600 --Nr-dry 100 300 600 --cohesion 1 0 --out results/campaign/sweep \
-  --set C=$1 --set tangential_reduce=$2 --set coulomb=$coulomb --set seed=7241 \
-  --set min_blocks=40 --set max_blocks=120 \
-  --plugin $PWD/results/campaign/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr
+# once every point has its first run, the sweep call would refuse the reruns' directories
+if ! /usr/bin/python3 doc/validation/campaign/b1_sweep.py --first-pass-done; then
+  nice -n 10 /usr/bin/python3 results/campaign/chute-90f630b-prep76596ce/sweep.py --preset validation --parallel 2 --np 1 \
+    --Nr 0 20 100 300 600 --Nr-dry 100 300 600 --cohesion 1 0 --out results/campaign/sweep \
+    --set C=$1 --set tangential_reduce=$2 --set coulomb=$coulomb --set seed=7241 \
+    --set min_blocks=40 --set max_blocks=120 \
+    --plugin $PWD/results/campaign/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr
+fi
 # amendment B2's reruns of unbalanced points, from where their production began (B4)
 /usr/bin/python3 doc/validation/campaign/b1_sweep.py \
   --set C=$1 --set tangential_reduce=$2 --set coulomb=$coulomb --set seed=7241 \

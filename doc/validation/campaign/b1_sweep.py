@@ -7,6 +7,11 @@ once more from where its production began (b1_continue.py), with min_blocks
 it does; --dry-run only prints. Rerun to resume.
 
     doc/validation/campaign/b1_sweep.py [--dry-run] [--campaign DIR] SWEEP_ARGS...
+    doc/validation/campaign/b1_sweep.py --first-pass-done [--campaign DIR] [--S 5]
+
+--first-pass-done exits 0 once every point has its first run finished (in the
+sweep or moved aside for its rerun), 1 before: then the sweep's own call must
+not run again, since it refuses a directory that a rerun's min_blocks changed.
 
 SWEEP_ARGS are the sweep's own (RESUME_SWEEP's) sweep.py options other than
 --Nr, --Nr-dry, --cohesion, --parallel, min_blocks and max_blocks. With
@@ -31,7 +36,8 @@ def points(S):
 
 def main(argv):
     dry = "--dry-run" in argv
-    sweep_args = [a for a in argv if a != "--dry-run"]
+    first_pass = "--first-pass-done" in argv
+    sweep_args = [a for a in argv if a not in ("--dry-run", "--first-pass-done")]
     campaign = os.path.join("results", "campaign")
     if "--campaign" in sweep_args:
         k = sweep_args.index("--campaign")
@@ -44,6 +50,12 @@ def main(argv):
         return 2
     sweep = os.path.join(campaign, SCALES[S]["sweep"])
     first_dir = os.path.join(campaign, "superseded", SCALES[S]["sweep"] + "-first")
+    if first_pass:
+        waiting = [p for p in points(S) if not os.path.isdir(os.path.join(first_dir, p)) and
+                   not os.path.exists(os.path.join(sweep, p, "analysis.done"))]
+        print("b1_sweep.py: " + ("every first run of {} has finished".format(sweep) if not waiting else
+                                 "first runs not finished: " + ", ".join(waiting)))
+        return 1 if waiting else 0
     decks = os.path.join(campaign, "chute-90f630b-prep76596ce")
     plugin = sweep_args[sweep_args.index("--plugin") + 1]
     lmp = sweep_args[sweep_args.index("--lmp") + 1]
