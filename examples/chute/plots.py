@@ -51,7 +51,10 @@ def num(r, k):
         return float("nan")
 
 
-def sweep_plots(outdir, results):
+def sweep_plots(outdir, results, spread=None):
+    """With spread {column: r} (doc/validation.md, B6b and C), those columns get a
+    thin outer whisker of sqrt(se^2 + (r x)^2) around the block error."""
+    spread = spread or {}
     plt = cd.plot_setup()
     pdir = os.path.join(outdir, "plots")
     os.makedirs(pdir, exist_ok=True)
@@ -70,6 +73,10 @@ def sweep_plots(outdir, results):
                     y = np.array([num(r, col) for r in rows])
                     err = np.array([num(r, col + "_err") for r in rows])
                     st = SERIES[coh]
+                    if spread.get(col):
+                        wide = np.hypot(np.where(np.isfinite(err), err, 0), spread[col] * y)
+                        ax.errorbar(x, y, yerr=wide, color=COLOURS[ckey], ls="none", elinewidth=0.6,
+                                    alpha=0.6, capsize=0)
                     ax.errorbar(x, y, yerr=np.where(np.isfinite(err), err, 0), color=COLOURS[ckey],
                                 ls=st["ls"], marker=st["marker"], ms=4, capsize=3,
                                 label="{}, {}".format(legend, st["label"]))
@@ -86,7 +93,10 @@ def sweep_plots(outdir, results):
             if logy:
                 ax.set_yscale("symlog", linthresh=1.0)
             ax.set_title(title, fontsize=7)
-            ax.legend(title="ringed: not steady", title_fontsize=6)
+            widened = [legend for col, _, legend in cols if spread.get(col)]
+            ax.legend(title="ringed: not steady" + (
+                "\nthin whiskers ({}): with the spread\nbetween preparations".format(", ".join(widened)) if widened else ""),
+                title_fontsize=6)
             fig.tight_layout()
             path = os.path.join(pdir, "{}_vs_{}.png".format(name, xkey))
             fig.savefig(path)

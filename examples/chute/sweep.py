@@ -477,7 +477,7 @@ def write_outputs(outdir, results, shared_zero, args):
         if zeros and not any(r["cohesion"] == coh for r in zeros) and (
                 shared_zero or any(r["cohesion"] == coh for r in results)):
             series.append(dict(zeros[0], cohesion=coh, **({} if coh else {"C": 0.0})))
-    made = plots.sweep_plots(outdir, series)
+    made = plots.sweep_plots(outdir, series, args.spread)
     print("plots: " + ", ".join(os.path.relpath(p, outdir) for p in made), flush=True)
     if args.publish:
         dest = os.path.abspath(args.publish)
