@@ -62,6 +62,37 @@ def main(build):
     check(abs(lz - (zbulk + 2.5)) < 1e-6 and zall < lz,
           "flow cell top 2.5 d_p above the highest bulk sphere, every atom below it (Lz {:.3f}, bulk {:.3f}, "
           "highest atom {:.3f})".format(lz, zbulk, zall))
+    # the rain zone's drag (in.chute.common) acts on sinking only: one lubricant sphere
+    # (mass 1e-3) 48.5 d_p above a bulk sphere, moving along x at 0.9, alone integrated,
+    # no contact forces (pair zero), dt 1e-3. Until it sinks at rain_speed/2 = 0.5
+    # (t = 0.5/cos 24 = 0.547) it falls freely: at t = 0.4 v_z = -0.4 cos 24 and
+    # v_x = 0.9 + 0.4 sin 24 exactly; after that a drag 2 m g cos 24 (|v_z| - 0.5) brings
+    # v_z to -1 at the rate 2 cos 24 = 1.83 per time unit (at t = 8: within
+    # 0.5 exp(-1.83 x 7.45) = 6e-7), and v_x = 0.9 + 8 sin 24: nothing brakes horizontal motion
+    rain = os.path.join(hand, "in.rain")
+    with open(rain, "w") as f:
+        f.write("plugin load {plugin}\nunits lj\natom_style sphere\natom_modify map array\nboundary p p f\n"
+                "region box block 0 5 0 5 0 60\ncreate_box 3 box\ncreate_atoms 3 single 0.5 0.5 0.5\n"
+                "create_atoms 1 single 2.5 2.5 1.5\ncreate_atoms 2 single 1.0 1.0 50.0\n"
+                "set type 1*3 diameter 1.0\nset type 2 diameter 0.1\nset type 1*3 density $(6/PI)\n"
+                "pair_style zero 1.0\npair_coeff * *\nvariable deckdir string {deck}\nvariable angle equal 24\n"
+                "variable dt equal 1e-3\nvariable dt_dry equal 1e-3\nvariable layout string xy\n"
+                "variable reduce string no\ninclude {deck}/in.chute.common\ngroup probe type 2\n"
+                "unfix integrate\nfix integrate probe nve/sphere\nvelocity probe set 0.9 0.0 0.0\n"
+                "thermo_style custom step\nthermo 100000\n"
+                "run 400\nprint \"RAIN free $(vx[3]:%.12g) $(vz[3]:%.12g)\"\n"
+                "run 7600\nprint \"RAIN late $(vx[3]:%.12g) $(vz[3]:%.12g) $(z[3]:%.6g) $(v_rain_lo:%.6g)\"\n".format(
+                    plugin=plugin, deck=CHUTE))
+    p = subprocess.run([lmp, "-in", rain, "-log", "none"], capture_output=True, text=True, env=env)
+    got = {l.split()[1]: [float(x) for x in l.split()[2:]] for l in p.stdout.splitlines() if l.startswith("RAIN ")}
+    sin24, cos24 = math.sin(math.radians(24)), math.cos(math.radians(24))
+    free, late = got.get("free", [0, 0]), got.get("late", [0, 0, 0, 1])
+    check(math.isclose(free[0], 0.9 + 0.4 * sin24, rel_tol=1e-9) and math.isclose(free[1], -0.4 * cos24, rel_tol=1e-9),
+          "rain zone: free fall until v_z = -rain_speed/2 (v_x {:.9f}, v_z {:.9f} at t = 0.4{})".format(
+              *free, "" if got else "; " + (p.stdout + p.stderr).strip()[-300:]))
+    check(abs(late[1] + 1.0) < 1e-5 and math.isclose(late[0], 0.9 + 8 * sin24, rel_tol=1e-9) and late[2] > late[3],
+          "rain zone: terminal sinking speed rain_speed = 1, horizontal motion not braked (v_x {:.9f}, v_z {:.9f} "
+          "at t = 8, z {:.2f} above the zone's floor {:.2f})".format(*late))
     p = subprocess.run([lmp, "-in", "in.prepare", "-var", "plugin", plugin, "-var", "out", hand,
                         "-var", "preset", "test", "-var", "Nr", "4", "-var", "C", "2e4", "-var", "settle_max", "0.2",
                         "-log", "none"], cwd=CHUTE, capture_output=True, text=True, env=env)
