@@ -1,0 +1,106 @@
+#!/usr/bin/python3
+"""Amendment D2 of doc/validation.md: how much the rain zone's drag of the
+campaign decks (fix viscous on all of v) braked a run. Over the production
+snapshots after the first (dump/prod.*.txt), the lubricant more than 1 d_p
+above the highest bulk sphere felt gamma v with gamma = m_l g / rain_speed;
+beyond balancing its own weight (m_l g sin theta along x) that force brakes
+the layer. Printed per run: the zone's share of the lubricant, its mean v_x
+and v_z, the brake
+
+    B = (sum_zone v_x / rain_speed - N_zone sin theta) / (W sin theta)
+
+(W: the weight of bulk and lubricant in m_l g), its standard error over the
+snapshots, the cell friction a steady flow has under that drag,
+(W sin - D_x) / (W cos - D_z), and the verdict: `braked` if B > 0.01, else
+`stands`. Runs made with amendment D1's decks (their sweep.log names a deck
+folder ending in -rainD) have no such drag: B = 0.
+
+    doc/validation/campaign/rain_check.py RUN_DIR_OR_FOLDER...
+
+A folder is searched for run directories (those with analysis.done).
+"""
+import glob
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+LIMIT = 0.01
+
+
+def runs_under(path):
+    if os.path.exists(os.path.join(path, "analysis.done")):
+        return [path]
+    return sorted(os.path.dirname(p) for p in glob.glob(os.path.join(path, "**", "analysis.done"), recursive=True))
+
+
+def decks_of(run):
+    with open(os.path.join(run, "sweep.log")) as f:
+        for line in f:
+            words = line.split()
+            if "deckdir" in words:
+                return words[words.index("deckdir") + 1]
+    return ""
+
+
+def snapshot(path, n_fixed):
+    with open(path) as f:
+        lines = f.readlines()
+    a = np.loadtxt(lines[9:], ndmin=2)
+    ids, z, v = a[:, 0].astype(int), a[:, 3], a[:, 4:7]
+    return ids > n_fixed, z, v
+
+
+def check(run):
+    with open(os.path.join(run, "params.json")) as f:
+        deck = json.load(f)["deck"]
+    S, nbulk, W = float(deck["S"]), int(deck["nbulk"]), int(deck.get("W", 5))
+    theta = math.radians(float(deck.get("angle", 24)))
+    speed = float(deck.get("rain_speed", 1.0))
+    n_fixed = W * W + nbulk          # base and bulk come first, the lubricant last
+    decks = decks_of(run)
+    files = sorted(glob.glob(os.path.join(run, "dump", "prod.*.txt")), key=lambda p: int(p.split(".")[-2]))[1:]
+    rows = []
+    for path in files:
+        lube, z, v = snapshot(path, n_fixed)
+        if not lube.any():
+            return dict(run=run, decks=decks, note="no lubricant")
+        bulk_top = z[~lube].max()
+        zone = lube & (z > bulk_top + 1.0)
+        weight = nbulk * S ** 3 + lube.sum()
+        dx, dz = v[zone, 0].sum() / speed, -v[zone, 2].sum() / speed
+        rows.append((zone.sum() / lube.sum(), v[zone, 0].mean() if zone.any() else 0.0,
+                     v[zone, 2].mean() if zone.any() else 0.0,
+                     (dx - zone.sum() * math.sin(theta)) / (weight * math.sin(theta)),
+                     (weight * math.sin(theta) - dx) / (weight * math.cos(theta) - dz)))
+    r = np.array(rows)
+    rain_d = decks.rstrip("/").endswith("-rainD")
+    brake, brake_se = (0.0, 0.0) if rain_d else (r[:, 3].mean(), r[:, 3].std(ddof=1) / math.sqrt(len(r)))
+    return dict(run=run, decks=os.path.basename(decks.rstrip("/")), zone=r[:, 0].mean(), vx=r[:, 1].mean(),
+                vz=r[:, 2].mean(), brake=brake, brake_se=brake_se,
+                mu=math.tan(theta) if rain_d else r[:, 4].mean(), snapshots=len(r),
+                verdict="braked" if brake > LIMIT else "stands")
+
+
+def main(argv):
+    if not argv:
+        print(__doc__.strip())
+        return 2
+    print("| run | decks | zone share of the lubricant | zone v_x | zone v_z | B | steady mu_cell with the drag | verdict |")
+    print("|---|---|---|---|---|---|---|---|")
+    for path in argv:
+        for run in runs_under(path):
+            c = check(run)
+            name = os.path.relpath(run)
+            if "note" in c:
+                print("| {} | {} | {} | - | - | 0 | - | stands |".format(name, os.path.basename(c["decks"]), c["note"]))
+                continue
+            print("| {} | {} | {:.3f} | {:.2f} | {:.2f} | {:.4f} +- {:.4f} | {:.3f} | {} |".format(
+                name, c["decks"], c["zone"], c["vx"], c["vz"], c["brake"], c["brake_se"], c["mu"], c["verdict"]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
