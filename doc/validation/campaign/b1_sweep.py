@@ -28,6 +28,7 @@ sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
 import chute_driver as cd  # noqa: E402
 from layout import SCALES, run_name, scale  # noqa: E402
+import rain_check  # noqa: E402
 
 
 def points(S):
@@ -56,7 +57,6 @@ def main(argv):
         print("b1_sweep.py: " + ("every first run of {} has finished".format(sweep) if not waiting else
                                  "first runs not finished: " + ", ".join(waiting)))
         return 1 if waiting else 0
-    decks = os.path.join(campaign, "chute-90f630b-prep76596ce")
     plugin = sweep_args[sweep_args.index("--plugin") + 1]
     lmp = sweep_args[sweep_args.index("--lmp") + 1]
     for point in points(S):
@@ -75,6 +75,9 @@ def main(argv):
             if not dry:
                 os.makedirs(first_dir, exist_ok=True)
                 os.rename(run, first)
+        # the decks the first run flowed with (amendment D's points have D1's)
+        decks = rain_check.decks_of(first if os.path.isdir(first) else run).rstrip("/") or os.path.join(
+            campaign, "chute-90f630b-prep76596ce")
         lo = max(int(start) + 20, 80)
         nr, coh = point.split("_")[1][2:], point.split("coh")[1]
         cmd = [sys.executable, os.path.join(decks, "sweep.py"), "--preset", "validation", "--np", "1", "--Nr", nr,
