@@ -15,9 +15,13 @@ snapshots, the cell friction a steady flow has under that drag,
 `stands`. Runs made with amendment D1's decks (their sweep.log names a deck
 folder ending in -rainD) have no such drag: B = 0.
 
-    doc/validation/campaign/rain_check.py RUN_DIR_OR_FOLDER...
+    doc/validation/campaign/rain_check.py [--touching] RUN_DIR_OR_FOLDER...
 
-A folder is searched for run directories (those with analysis.done).
+A folder is searched for run directories (those with analysis.done). With
+--touching, every tenth snapshot also gives the share of the zone's
+lubricant within 1.02 d_l of another lubricant sphere (rain is dilute, a
+packed layer is not) and the quartiles of its height above the highest bulk
+sphere.
 """
 import glob
 import json
@@ -48,12 +52,28 @@ def decks_of(run):
 def snapshot(path, n_fixed):
     with open(path) as f:
         lines = f.readlines()
+    box = np.array([[float(x) for x in line.split()] for line in lines[5:8]])
     a = np.loadtxt(lines[9:], ndmin=2)
-    ids, z, v = a[:, 0].astype(int), a[:, 3], a[:, 4:7]
-    return ids > n_fixed, z, v
+    ids, v = a[:, 0].astype(int), a[:, 4:7]
+    return ids > n_fixed, a[:, 1:4] - box[:, 0], v, box[:, 1] - box[:, 0]
 
 
-def check(run):
+def touching(pos, lube, zone, size, d_l):
+    """Share of the zone's lubricant with another lubricant sphere within 1.02 d_l
+    (periodic in x and y), and the quartiles of the zone's heights."""
+    from scipy.spatial import cKDTree
+    p = pos.copy()
+    for k in (0, 1):
+        p[:, k] = np.mod(p[:, k], size[k])
+        p[p[:, k] >= size[k], k] = 0.0
+    p[:, 2] = np.clip(p[:, 2], 0.0, size[2])
+    tree = cKDTree(p, boxsize=[size[0], size[1], 2.0 * size[2] + 1.0])
+    idx = np.where(zone)[0]
+    near = sum(1 for i in idx if any(j != i and lube[j] for j in tree.query_ball_point(p[i], 1.02 * d_l)))
+    return near / max(1, len(idx))
+
+
+def check(run, with_touching=False):
     with open(os.path.join(run, "params.json")) as f:
         deck = json.load(f)["deck"]
     S, nbulk, W = float(deck["S"]), int(deck["nbulk"]), int(deck.get("W", 5))
@@ -62,13 +82,17 @@ def check(run):
     n_fixed = W * W + nbulk          # base and bulk come first, the lubricant last
     decks = decks_of(run)
     files = sorted(glob.glob(os.path.join(run, "dump", "prod.*.txt")), key=lambda p: int(p.split(".")[-2]))[1:]
-    rows = []
-    for path in files:
-        lube, z, v = snapshot(path, n_fixed)
+    rows, near, heights = [], [], []
+    for k, path in enumerate(files):
+        lube, pos, v, size = snapshot(path, n_fixed)
+        z = pos[:, 2]
         if not lube.any():
             return dict(run=run, decks=decks, note="no lubricant")
         bulk_top = z[~lube].max()
         zone = lube & (z > bulk_top + 1.0)
+        if with_touching and k % 10 == 0 and zone.any():
+            near.append(touching(pos, lube, zone, size, 1.0 / S))
+            heights.append(z[zone] - bulk_top)
         weight = nbulk * S ** 3 + lube.sum()
         dx, dz = v[zone, 0].sum() / speed, -v[zone, 2].sum() / speed
         rows.append((zone.sum() / lube.sum(), v[zone, 0].mean() if zone.any() else 0.0,
@@ -78,27 +102,37 @@ def check(run):
     r = np.array(rows)
     rain_d = decks.rstrip("/").endswith("-rainD")
     brake, brake_se = (0.0, 0.0) if rain_d else (r[:, 3].mean(), r[:, 3].std(ddof=1) / math.sqrt(len(r)))
-    return dict(run=run, decks=os.path.basename(decks.rstrip("/")), zone=r[:, 0].mean(), vx=r[:, 1].mean(),
-                vz=r[:, 2].mean(), brake=brake, brake_se=brake_se,
-                mu=math.tan(theta) if rain_d else r[:, 4].mean(), snapshots=len(r),
-                verdict="braked" if brake > LIMIT else "stands")
+    out = dict(run=run, decks=os.path.basename(decks.rstrip("/")), zone=r[:, 0].mean(), vx=r[:, 1].mean(),
+               vz=r[:, 2].mean(), brake=brake, brake_se=brake_se,
+               mu=math.tan(theta) if rain_d else r[:, 4].mean(), snapshots=len(r),
+               verdict="braked" if brake > LIMIT else "stands")
+    if near:
+        out.update(touching=float(np.mean(near)), height=np.percentile(np.concatenate(heights), [25, 50, 75]))
+    return out
 
 
 def main(argv):
+    with_touching = "--touching" in argv
+    argv = [a for a in argv if a != "--touching"]
     if not argv:
         print(__doc__.strip())
         return 2
-    print("| run | decks | zone share of the lubricant | zone v_x | zone v_z | B | steady mu_cell with the drag | verdict |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| run | decks | zone share of the lubricant | zone v_x | zone v_z | B | steady mu_cell with the drag | verdict |"
+          + (" touching | height above the bulk (quartiles) |" if with_touching else ""))
+    print("|---|---|---|---|---|---|---|---|" + ("---|---|" if with_touching else ""))
     for path in argv:
         for run in runs_under(path):
-            c = check(run)
+            c = check(run, with_touching)
             name = os.path.relpath(run)
             if "note" in c:
                 print("| {} | {} | {} | - | - | 0 | - | stands |".format(name, os.path.basename(c["decks"]), c["note"]))
                 continue
-            print("| {} | {} | {:.3f} | {:.2f} | {:.2f} | {:.4f} +- {:.4f} | {:.3f} | {} |".format(
-                name, c["decks"], c["zone"], c["vx"], c["vz"], c["brake"], c["brake_se"], c["mu"], c["verdict"]))
+            line = "| {} | {} | {:.3f} | {:.2f} | {:.2f} | {:.4f} +- {:.4f} | {:.3f} | {} |".format(
+                name, c["decks"], c["zone"], c["vx"], c["vz"], c["brake"], c["brake_se"], c["mu"], c["verdict"])
+            if with_touching:
+                line += " {} | {} |".format("{:.2f}".format(c["touching"]) if "touching" in c else "-",
+                                            "{:.2f} {:.2f} {:.2f}".format(*c["height"]) if "height" in c else "-")
+            print(line)
     return 0
 
 
