@@ -26,8 +26,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
 sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
-import chute_driver as cd  # noqa: E402
-from layout import SCALES, run_name, scale  # noqa: E402
+from layout import SCALES, run_name, run_sweep_point, scale  # noqa: E402
 import rain_check  # noqa: E402
 
 
@@ -91,12 +90,8 @@ def main(argv):
             subprocess.run([sys.executable, os.path.join(HERE, "b1_continue.py"), first, run, "--lmp", lmp,
                             "--plugin", plugin, "--decks", decks], check=True)
         log_path = os.path.join(campaign, "b1_{}.log".format(SCALES[S]["sweep"]))
-        with open(log_path, "a") as log:
-            # a killed b1_sweep.py takes its sweep.py (and so LAMMPS) with it
-            rc = subprocess.run(["nice", "-n", "10"] + cmd, stdout=log, stderr=subprocess.STDOUT,
-                                preexec_fn=cd.die_with_parent).returncode
+        rc = run_sweep_point("b1_sweep.py", point, cmd, log_path)
         if rc != 0:
-            print("b1_sweep.py: {} failed (exit {}), see {}".format(point, rc, log_path))
             return rc
     return 0
 

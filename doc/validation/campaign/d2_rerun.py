@@ -14,15 +14,13 @@ among them it works on the S = 5 sweep.
 """
 import os
 import shutil
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(HERE))), "examples", "chute"))
-import chute_driver as cd  # noqa: E402
 import rain_check  # noqa: E402
-from layout import SCALES, run_name, scale  # noqa: E402
+from layout import SCALES, run_name, run_sweep_point, scale  # noqa: E402
 
 RAIN_D = "chute-90f630b-prep76596ce-rainD"
 
@@ -82,12 +80,8 @@ def main(argv):
         if dry:
             continue
         log_path = os.path.join(campaign, "d2_{}.log".format(SCALES[S]["sweep"]))
-        with open(log_path, "a") as log:
-            # a killed d2_rerun.py takes its sweep.py (and so LAMMPS) with it
-            rc = subprocess.run(["nice", "-n", "10"] + cmd, stdout=log, stderr=subprocess.STDOUT,
-                                preexec_fn=cd.die_with_parent).returncode
+        rc = run_sweep_point("d2_rerun.py", point, cmd, log_path)
         if rc != 0:
-            print("d2_rerun.py: {} failed (exit {}), see {}".format(point, rc, log_path))
             return rc
     return 0
 

@@ -1,6 +1,7 @@
 """Where the campaign keeps each scale's regime scan and sweep, and which
 points they hold (doc/validation.md), for the campaign scripts."""
 import os
+import subprocess
 
 SCALES = {
     "10": dict(scan="scan", scan_first=os.path.join("superseded", "scan-90f630b-max60"), scan_nr=100,
@@ -25,3 +26,16 @@ def scale(argv, remove=True):
     if remove:
         del argv[k:k + 2]
     return S if S in SCALES else None
+
+
+def run_sweep_point(tool, point, cmd, log_path):
+    """Run one sweep.py command line at nice 10, appending its output to
+    log_path; a killed caller takes the sweep (and so LAMMPS) with it. Returns
+    its exit status, printing a line naming the point when it failed."""
+    import chute_driver  # examples/chute, on the caller's sys.path
+    with open(log_path, "a") as log:
+        rc = subprocess.run(["nice", "-n", "10"] + cmd, stdout=log, stderr=subprocess.STDOUT,
+                            preexec_fn=chute_driver.die_with_parent).returncode
+    if rc != 0:
+        print("{}: {} failed (exit {}), see {}".format(tool, point, rc, log_path))
+    return rc

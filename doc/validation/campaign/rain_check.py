@@ -12,8 +12,9 @@ and v_z, the brake
 (W: the weight of bulk and lubricant in m_l g), its standard error over the
 snapshots, the cell friction a steady flow has under that drag,
 (W sin - D_x) / (W cos - D_z), and the verdict: `braked` if B > 0.01, else
-`stands`. Runs made with amendment D1's decks (their sweep.log names a deck
-folder ending in -rainD) have no such drag: B = 0.
+`stands`. Runs whose flow ran with amendment D1's decks (the last in.flow
+command in their sweep.log names a deck folder ending in -rainD) have no such
+drag: B = 0.
 
     doc/validation/campaign/rain_check.py [--touching] RUN_DIR_OR_FOLDER...
 
@@ -41,12 +42,18 @@ def runs_under(path):
 
 
 def decks_of(run):
+    """The deck folder of the run's flow: its sweep.log's last in.flow command
+    (a preparation interrupted and resumed with other decks names both), else
+    its last command's."""
+    flow = last = ""
     with open(os.path.join(run, "sweep.log")) as f:
         for line in f:
             words = line.split()
-            if "deckdir" in words:
-                return words[words.index("deckdir") + 1]
-    return ""
+            if line.startswith("# ") and "deckdir" in words:
+                last = words[words.index("deckdir") + 1]
+                if "-in" in words and os.path.basename(words[words.index("-in") + 1]) == "in.flow":
+                    flow = last
+    return flow or last
 
 
 def snapshot(path, n_fixed):
