@@ -50,6 +50,23 @@ def main(build):
             deck, p.returncode, "; " + [l for l in p.stdout.splitlines() if "ERROR" in l][0]
             if "ERROR" in p.stdout else ""))
     check(os.path.exists(os.path.join(hand, "analysis.done")), "the decks by hand finish the analysis")
+    flow_log = open(os.path.join(hand, "log.in.flow")).read()
+    check(not [l for l in flow_log.splitlines() if l.startswith("WARNING: block")],
+          "in.flow: no contact with the base's periodic image in a cell 2.5 d_p above the bed")
+    # a cell top 0.1 d_p above the highest bulk sphere: base images (centres 0.5
+    # above the top, at most 0.71 sideways from any point) reach spheres at the top
+    squeezed = os.path.join(build, "chute-squeezed")
+    shutil.rmtree(squeezed, ignore_errors=True)
+    os.makedirs(squeezed)
+    for deck in ("in.prepare", "in.flow"):
+        p = subprocess.run([lmp, "-in", deck, "-var", "plugin", plugin, "-var", "out", squeezed, "-var", "preset",
+                            "test", "-var", "Nr", "4", "-var", "rain_gap", "0.1", "-var", "min_blocks", "2",
+                            "-var", "max_blocks", "2", "-log", "none"],
+                           cwd=CHUTE, capture_output=True, text=True, env=env)
+    warned = [l for l in p.stdout.splitlines() if l.startswith("WARNING: block") and "periodic boundary" in l]
+    check(p.returncode == 0 and len(warned) > 0 and float(warned[0].split()[3]) > 0.0,
+          "in.flow warns of contacts with the base's periodic image (rain_gap 0.1: {})".format(
+              warned[0][:90] if warned else "no warning, exit {}".format(p.returncode)))
     # bounded rain: the flow cell's top is rain_gap = 2.5 d_p above the highest
     # bulk sphere, with every atom below it (the settling cell is three fill heights)
     probe = os.path.join(hand, "in.probe")
