@@ -6,8 +6,8 @@ once more from where its production began (b1_continue.py), with min_blocks
 20 blocks after that start (at least 80) and max_blocks 40 more. Prints what
 it does; --dry-run only prints. Rerun to resume.
 
-    doc/validation/campaign/b1_sweep.py [--dry-run] [--campaign DIR] SWEEP_ARGS...
-    doc/validation/campaign/b1_sweep.py --first-pass-done [--campaign DIR] [--S 5]
+    doc/validation/campaign/b1_sweep.py [--dry-run] [--campaign DIR] [--sweep NAME] SWEEP_ARGS...
+    doc/validation/campaign/b1_sweep.py --first-pass-done [--campaign DIR] [--S 5 | --sweep NAME]
 
 --first-pass-done exits 0 once every point has its first run finished (in the
 sweep or moved aside for its rerun), 1 before: then the sweep's own call must
@@ -16,7 +16,8 @@ not run again, since it refuses a directory that a rerun's min_blocks changed.
 SWEEP_ARGS are the sweep's own (RESUME_SWEEP's) sweep.py options other than
 --Nr, --Nr-dry, --cohesion, --parallel, min_blocks and max_blocks. With
 `--S 5` among them it reruns the S = 5 sweep's points (results/campaign/sweepS5,
-first runs in superseded/sweepS5-first/).
+first runs in superseded/sweepS5-first/). `--sweep sweepC4e4` works on
+amendment E's sweep (results/campaign/sweepC4e4, its cohesive points only).
 """
 import os
 import subprocess
@@ -26,12 +27,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
 sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
-from layout import SCALES, run_name, run_sweep_point, scale  # noqa: E402
+from layout import SCALES, SECOND_SWEEPS, run_name, run_sweep_point, scale  # noqa: E402
 import rain_check  # noqa: E402
 
 
-def points(S):
-    return [run_name(S, n, 1) for n in SCALES[S]["cohesive"]] + [run_name(S, n, 0) for n in SCALES[S]["dry"]]
+def points(S, spec):
+    return [run_name(S, n, 1) for n in spec["cohesive"]] + [run_name(S, n, 0) for n in spec["dry"]]
 
 
 def main(argv):
@@ -43,22 +44,33 @@ def main(argv):
         k = sweep_args.index("--campaign")
         campaign = sweep_args[k + 1]
         del sweep_args[k:k + 2]
+    name = None
+    if "--sweep" in sweep_args:
+        k = sweep_args.index("--sweep")
+        name = sweep_args[k + 1] if k + 1 < len(sweep_args) else ""
+        del sweep_args[k:k + 2]
+        if name not in SECOND_SWEEPS:
+            print("b1_sweep.py: --sweep takes {}".format(", ".join(SECOND_SWEEPS)))
+            return 2
     # --S stays among the sweep's arguments
     S = scale(sweep_args, remove=False)
-    if S is None:
-        print("b1_sweep.py: --S takes 10 or 5")
+    if S is None or (name and SECOND_SWEEPS[name]["S"] != S):
+        print("b1_sweep.py: --S takes 10 or 5" + (", and {} is an S = {} sweep".format(
+            name, SECOND_SWEEPS[name]["S"]) if name else ""))
         return 2
-    sweep = os.path.join(campaign, SCALES[S]["sweep"])
-    first_dir = os.path.join(campaign, "superseded", SCALES[S]["sweep"] + "-first")
+    spec = SECOND_SWEEPS[name] if name else SCALES[S]
+    name = name or SCALES[S]["sweep"]
+    sweep = os.path.join(campaign, name)
+    first_dir = os.path.join(campaign, "superseded", name + "-first")
     if first_pass:
-        waiting = [p for p in points(S) if not os.path.isdir(os.path.join(first_dir, p)) and
+        waiting = [p for p in points(S, spec) if not os.path.isdir(os.path.join(first_dir, p)) and
                    not os.path.exists(os.path.join(sweep, p, "analysis.done"))]
         print("b1_sweep.py: " + ("every first run of {} has finished".format(sweep) if not waiting else
                                  "first runs not finished: " + ", ".join(waiting)))
         return 1 if waiting else 0
     plugin = sweep_args[sweep_args.index("--plugin") + 1]
     lmp = sweep_args[sweep_args.index("--lmp") + 1]
-    for point in points(S):
+    for point in points(S, spec):
         run, first = os.path.join(sweep, point), os.path.join(first_dir, point)
         if os.path.isdir(first):
             start = aggregate.analyze(first)["flow_blocks"]
@@ -89,7 +101,7 @@ def main(argv):
         if not os.path.isdir(run):
             subprocess.run([sys.executable, os.path.join(HERE, "b1_continue.py"), first, run, "--lmp", lmp,
                             "--plugin", plugin, "--decks", decks], check=True)
-        log_path = os.path.join(campaign, "b1_{}.log".format(SCALES[S]["sweep"]))
+        log_path = os.path.join(campaign, "b1_{}.log".format(name))
         rc = run_sweep_point("b1_sweep.py", point, cmd, log_path)
         if rc != 0:
             return rc

@@ -10,6 +10,12 @@ SCALES = {
               bonds=(10000, 20000, 40000), sweep="sweepS5", cohesive=(0, 10, 25, 50, 100, 200), dry=(25, 100, 200)),
 }
 
+# Amendment E: the S = 10 sweep at the C that coats. Its N_r = 0 and dry points
+# are the main sweep's (C enters neither), so it runs cohesive points only.
+SECOND_SWEEPS = {
+    "sweepC4e4": dict(S="10", cohesive=(20, 100, 300, 600), dry=()),
+}
+
 
 def run_name(S, nr, cohesion):
     """A run directory's name, as sweep.py gives it."""

@@ -1,0 +1,25 @@
+#!/bin/sh
+# Amendment E of doc/validation.md: the S = 10 sweep once more at the C that
+# coats (E1: C = 4e4), with the main sweep's tangential_reduce (yes), Coulomb
+# semantics (strict), seed (7241) and rules (B2, B4, D1), cohesive N_r = 20,
+# 100, 300, 600 only (E2: N_r = 0 and the dry points are the main sweep's).
+# It starts once the S = 5 sweep's script has ended (E5), one point at a
+# time. Rerun to resume.
+set -e
+C=results/campaign
+E=$C/sweepC4e4
+while pgrep -f "sh $C/RESUME_S5_SWEEP\$" > /dev/null; do sleep 300; done
+common="--set C=4e4 --set tangential_reduce=yes --set coulomb=strict --set seed=7241
+  --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
+mkdir -p $E
+# once every point has its first run, the sweep call would refuse the reruns' directories
+if ! /usr/bin/python3 doc/validation/campaign/b1_sweep.py --first-pass-done --sweep sweepC4e4; then
+  nice -n 10 /usr/bin/python3 $C/chute-90f630b-prep76596ce-rainD/sweep.py --preset validation --parallel 1 --np 1 \
+    --Nr 20 100 300 600 --cohesion 1 --out $E --set min_blocks=40 --set max_blocks=120 $common
+fi
+# B2's reruns of unbalanced points, from where their production began (B4)
+/usr/bin/python3 doc/validation/campaign/b1_sweep.py --sweep sweepC4e4 $common
+# the findings need N_r = 0 and the dry points: the main sweep's run directories (E2)
+for p in S10_Nr0_coh1 S10_Nr100_coh0 S10_Nr300_coh0 S10_Nr600_coh0; do ln -sfn ../sweep/$p $E/$p; done
+/usr/bin/python3 examples/chute/sweep.py --collect --out $E --spread Qflux_mix=0.185 --spread h=0.026 \
+  --spread u_mix=0.106 --spread u_bulk=0.106 --spread dv_bulk=0.168 --spread n_pp=0.266 --spread Z_p=0.279
