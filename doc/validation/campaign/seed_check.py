@@ -9,7 +9,10 @@ spread holds at that N_r. Prints, per pair and quantity, both values, the
 difference and the two margins. Both runs are analysed by main's
 aggregate.py; a pair with a run that is not steady (`yes`) is not compared.
 
-    doc/validation/campaign/seed_check.py [--S 5] [results/campaign]
+    doc/validation/campaign/seed_check.py [--S 5 | --sweep NAME] [results/campaign]
+
+With `--sweep sweepC4e4`: amendment E's sweep, whose N_r = 100 repeats the
+scan's C = 4e4 point (its dry run is the main sweep's, checked without it).
 """
 import json
 import os
@@ -19,7 +22,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.a
 sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
 import findings  # noqa: E402
-from layout import SCALES, run_name, scale  # noqa: E402
+from layout import SCALES, SECOND_SWEEPS, run_name, scale  # noqa: E402
 
 SPREAD = {"Qflux_mix": 0.185, "h": 0.026, "phi_mix": 0.0}  # B6b
 
@@ -35,14 +38,24 @@ def scan_twin(scan, run):
 
 
 def main(argv):
-    S = scale(argv)
+    name = None
+    if "--sweep" in argv:
+        k = argv.index("--sweep")
+        name = argv[k + 1] if k + 1 < len(argv) else ""
+        del argv[k:k + 2]
+        if name not in SECOND_SWEEPS or "--S" in argv:
+            print("seed_check.py: --sweep takes {} (and no --S)".format(", ".join(SECOND_SWEEPS)))
+            return 2
+    S = SECOND_SWEEPS[name]["S"] if name else scale(argv)
     if S is None:
         print("seed_check.py: --S takes 10 or 5")
         return 2
     nr, sweep, scan = (SCALES[S][k] for k in ("scan_nr", "sweep", "scan"))
+    spec = SECOND_SWEEPS[name] if name else SCALES[S]
+    sweep = name or sweep
     campaign = argv[0] if argv else os.path.join("results", "campaign")
     status = 0
-    for coh in (1, 0):
+    for coh in [c for c, points in ((1, spec["cohesive"]), (0, spec["dry"])) if nr in points]:
         run = os.path.join(campaign, sweep, run_name(S, nr, coh))
         if not os.path.exists(os.path.join(run, "analysis.done")):
             print("seed_check.py: {} has not finished".format(run))
