@@ -8,10 +8,13 @@ it does; --dry-run only prints. Rerun to resume.
 
     doc/validation/campaign/b1_sweep.py [--dry-run] [--campaign DIR] [--sweep NAME] SWEEP_ARGS...
     doc/validation/campaign/b1_sweep.py --first-pass-done [--campaign DIR] [--S 5 | --sweep NAME]
+    doc/validation/campaign/b1_sweep.py --all-done [--campaign DIR] [--S 5 | --sweep NAME]
 
 --first-pass-done exits 0 once every point has its first run finished (in the
 sweep or moved aside for its rerun), 1 before: then the sweep's own call must
 not run again, since it refuses a directory that a rerun's min_blocks changed.
+--all-done exits 0 once the sweep is complete: every point finished, and
+every point that was `unbalanced` rerun to its end; 1 before.
 
 SWEEP_ARGS are the sweep's own (RESUME_SWEEP's) sweep.py options other than
 --Nr, --Nr-dry, --cohesion, --parallel, min_blocks and max_blocks. With
@@ -38,7 +41,8 @@ def points(S, spec):
 def main(argv):
     dry = "--dry-run" in argv
     first_pass = "--first-pass-done" in argv
-    sweep_args = [a for a in argv if a not in ("--dry-run", "--first-pass-done")]
+    all_done = "--all-done" in argv
+    sweep_args = [a for a in argv if a not in ("--dry-run", "--first-pass-done", "--all-done")]
     campaign = os.path.join("results", "campaign")
     if "--campaign" in sweep_args:
         k = sweep_args.index("--campaign")
@@ -67,6 +71,16 @@ def main(argv):
                    not os.path.exists(os.path.join(sweep, p, "analysis.done"))]
         print("b1_sweep.py: " + ("every first run of {} has finished".format(sweep) if not waiting else
                                  "first runs not finished: " + ", ".join(waiting)))
+        return 1 if waiting else 0
+    if all_done:
+        waiting = []
+        for p in points(S, spec):
+            run = os.path.join(sweep, p)
+            if not os.path.exists(os.path.join(run, "analysis.done")) or (
+                    not os.path.isdir(os.path.join(first_dir, p)) and aggregate.analyze(run)["steady"] == "unbalanced"):
+                waiting.append(p)
+        print("b1_sweep.py: " + ("{} is complete".format(sweep) if not waiting else
+                                 "not complete: " + ", ".join(waiting)))
         return 1 if waiting else 0
     plugin = sweep_args[sweep_args.index("--plugin") + 1]
     lmp = sweep_args[sweep_args.index("--lmp") + 1]

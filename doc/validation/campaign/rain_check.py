@@ -13,8 +13,9 @@ and v_z, the brake
 snapshots, the cell friction a steady flow has under that drag,
 (W sin - D_x) / (W cos - D_z), and the verdict: `braked` if B > 0.01, else
 `stands`. Runs whose flow ran with amendment D1's decks (the last in.flow
-command in their sweep.log names a deck folder ending in -rainD) have no such
-drag: B = 0.
+command in their sweep.log names a deck folder ending in -rainD) or with
+main's decks from 1d48c21 on (their logs hold the line in.chute.common prints
+then) have no such drag: B = 0.
 
     doc/validation/campaign/rain_check.py [--touching] RUN_DIR_OR_FOLDER...
 
@@ -54,6 +55,21 @@ def decks_of(run):
                 if "-in" in words and os.path.basename(words[words.index("-in") + 1]) == "in.flow":
                     flow = last
     return flow or last
+
+
+NEW_DRAG = "rain zone drag on sinking faster than rain_speed/2 only"
+
+
+def new_drag(run, decks):
+    """Whether the run's flow felt amendment D's drag (no brake by construction)."""
+    if decks.rstrip("/").endswith("-rainD"):
+        return True
+    for log in glob.glob(os.path.join(run, "log*.lammps")) + [os.path.join(run, "sweep.log")]:
+        if os.path.exists(log):
+            with open(log, errors="replace") as f:
+                if any(NEW_DRAG in line and not line.lstrip().startswith(("#", "if", '"')) for line in f):
+                    return True
+    return False
 
 
 def snapshot(path, n_fixed):
@@ -107,7 +123,7 @@ def check(run, with_touching=False):
                      (dx - zone.sum() * math.sin(theta)) / (weight * math.sin(theta)),
                      (weight * math.sin(theta) - dx) / (weight * math.cos(theta) - dz)))
     r = np.array(rows)
-    rain_d = decks.rstrip("/").endswith("-rainD")
+    rain_d = new_drag(run, decks)
     brake, brake_se = (0.0, 0.0) if rain_d else (r[:, 3].mean(), r[:, 3].std(ddof=1) / math.sqrt(len(r)))
     out = dict(run=run, decks=os.path.basename(decks.rstrip("/")), zone=r[:, 0].mean(), vx=r[:, 1].mean(),
                vz=r[:, 2].mean(), brake=brake, brake_se=brake_se,
