@@ -30,7 +30,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
 sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
-from layout import SCALES, SECOND_SWEEPS, run_name, run_sweep_point, scale  # noqa: E402
+from layout import SCALES, SECOND_SWEEPS, run_name, run_sweep_point, scale, second_sweep  # noqa: E402
 import rain_check  # noqa: E402
 
 
@@ -48,14 +48,10 @@ def main(argv):
         k = sweep_args.index("--campaign")
         campaign = sweep_args[k + 1]
         del sweep_args[k:k + 2]
-    name = None
-    if "--sweep" in sweep_args:
-        k = sweep_args.index("--sweep")
-        name = sweep_args[k + 1] if k + 1 < len(sweep_args) else ""
-        del sweep_args[k:k + 2]
-        if name not in SECOND_SWEEPS:
-            print("b1_sweep.py: --sweep takes {}".format(", ".join(SECOND_SWEEPS)))
-            return 2
+    name = second_sweep(sweep_args)
+    if name == "":
+        print("b1_sweep.py: --sweep takes {}".format(", ".join(SECOND_SWEEPS)))
+        return 2
     # --S stays among the sweep's arguments
     S = scale(sweep_args, remove=False)
     if S is None or (name and SECOND_SWEEPS[name]["S"] != S):

@@ -34,6 +34,17 @@ def scale(argv, remove=True):
     return S if S in SCALES else None
 
 
+def second_sweep(argv):
+    """The name given with --sweep in argv, taken out of argv: None without
+    --sweep, "" if it names none of SECOND_SWEEPS."""
+    if "--sweep" not in argv:
+        return None
+    k = argv.index("--sweep")
+    name = argv[k + 1] if k + 1 < len(argv) else ""
+    del argv[k:k + 2]
+    return name if name in SECOND_SWEEPS else ""
+
+
 def run_sweep_point(tool, point, cmd, log_path):
     """Run one sweep.py command line at nice 10, appending its output to
     log_path; a killed caller takes the sweep (and so LAMMPS) with it. Returns

@@ -67,7 +67,7 @@ def new_drag(run, decks):
     for log in glob.glob(os.path.join(run, "log*.lammps")) + [os.path.join(run, "sweep.log")]:
         if os.path.exists(log):
             with open(log, errors="replace") as f:
-                if any(NEW_DRAG in line and not line.lstrip().startswith(("#", "if", '"')) for line in f):
+                if any(NEW_DRAG in line for line in f):
                     return True
     return False
 

@@ -22,7 +22,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.a
 sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
 import findings  # noqa: E402
-from layout import SCALES, SECOND_SWEEPS, run_name, scale  # noqa: E402
+from layout import SCALES, SECOND_SWEEPS, run_name, scale, second_sweep  # noqa: E402
 
 SPREAD = {"Qflux_mix": 0.185, "h": 0.026, "phi_mix": 0.0}  # B6b
 
@@ -38,14 +38,10 @@ def scan_twin(scan, run):
 
 
 def main(argv):
-    name = None
-    if "--sweep" in argv:
-        k = argv.index("--sweep")
-        name = argv[k + 1] if k + 1 < len(argv) else ""
-        del argv[k:k + 2]
-        if name not in SECOND_SWEEPS or "--S" in argv:
-            print("seed_check.py: --sweep takes {} (and no --S)".format(", ".join(SECOND_SWEEPS)))
-            return 2
+    name = second_sweep(argv)
+    if name == "" or (name and "--S" in argv):
+        print("seed_check.py: --sweep takes {} (and no --S)".format(", ".join(SECOND_SWEEPS)))
+        return 2
     S = SECOND_SWEEPS[name]["S"] if name else scale(argv)
     if S is None:
         print("seed_check.py: --S takes 10 or 5")
