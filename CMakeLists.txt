@@ -116,6 +116,12 @@ if(GRANLUBE_BENCHMARKS)
 endif()
 
 if(GRANLUBE_TESTS)
+  # the plugin itself needs no GoogleTest: say how to build without the suite
+  find_package(GTest QUIET)
+  if(NOT GTest_FOUND)
+    message(FATAL_ERROR "granlube: GoogleTest not found: install it (tools/install-deps) "
+                        "or configure with -DGRANLUBE_TESTS=OFF to build the plugin alone")
+  endif()
   enable_testing()
   add_subdirectory(unittest)
 endif()

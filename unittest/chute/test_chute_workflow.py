@@ -136,6 +136,28 @@ def main(build):
           "free fall {:.3g}; {})".format(keper, 0.5 * m_max * (10 * 2e-5) ** 2,
                                         ([l for l in lines if "ERROR" in l] or ["exit 0"])[0]))
 
+    # another cell width: W x W base spheres and exactly nbulk bulk spheres, without
+    # overlap (the free-fall bound above); a width that is not whole is refused
+    wide = os.path.join(build, "chute-wide")
+    shutil.rmtree(wide, ignore_errors=True)
+    os.makedirs(wide)
+    p = subprocess.run([lmp, "-in", "in.prepare", "-var", "plugin", plugin, "-var", "out", wide, "-var", "preset",
+                        "test", "-var", "W", "7", "-var", "nbulk", "30", "-var", "Nr", "4",
+                        "-var", "settle_block", "4e-4", "-var", "settle_max", "4e-4", "-log", "none"],
+                       cwd=CHUTE, capture_output=True, text=True, env=env)
+    lines = p.stdout.splitlines()
+    at10 = [l.split() for k, l in enumerate(lines) if l.split()[:1] == ["10"] and "Step" in lines[k - 2]]
+    keper = float(at10[0][3]) if at10 else float("inf")
+    check(p.returncode == 0 and "prepared: 30 bulk, 120 lubricant, 49 base spheres" in p.stdout
+          and keper <= 0.5 * m_max * (10 * 4e-5) ** 2,
+          "in.prepare -var W 7 -var nbulk 30 -var Nr 4: 30 bulk, 120 lubricant, 49 base spheres, no overlap "
+          "(KE per atom {:.3g}; {})".format(keper, ([l for l in lines if l.startswith(("prepared", "ERROR"))]
+                                                     or ["exit {}".format(p.returncode)])[0]))
+    p = subprocess.run([lmp, "-in", "in.prepare", "-var", "plugin", plugin, "-var", "out", wide, "-var", "preset",
+                        "test", "-var", "W", "4.5", "-log", "none"], cwd=CHUTE, capture_output=True, text=True, env=env)
+    check(p.returncode != 0 and "ERROR: W must be a whole number >= 2" in p.stdout and "got 4.5" in p.stdout,
+          "in.prepare -var W 4.5 -> error naming the value (exit {})".format(p.returncode))
+
     out = os.path.join(build, "chute-test")
     shutil.rmtree(out, ignore_errors=True)
     cmd = [sys.executable, SWEEP, "--preset", "test", "--out", out, "--lmp", lmp, "--plugin", plugin]
