@@ -393,7 +393,7 @@ def estimate_cost(cfg, throughput):
     rows = []
     for nr in sorted(set(cfg["Nr"]) | set(cfg["Nr_dry"])):
         dt = v["dt_dry"] if nr == 0 else v["dt"]
-        atoms = int(v["nbulk"] * (1 + nr) + 25)
+        atoms = int(v["nbulk"] * (1 + nr) + v["W"] ** 2)    # and the W x W base
         # settling, the steady-state search (from min_blocks to max_blocks blocks), production
         # at ~1 d_p per time unit
         spans = [v["settle_max"] / 2 + n * v["block"] + min(v["travel"], v["prod_max"])
