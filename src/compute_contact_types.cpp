@@ -34,12 +34,14 @@ ComputeContactTypes::ComputeContactTypes(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Compute {} requires atom style sphere (atom attribute radius)", style);
 
   ntypes = atom->ntypes;
+  // counts, as compute count/type: thermo_modify norm yes (lj units' default)
+  // must not divide them by the number of atoms
   scalar_flag = 1;
-  extscalar = 1;
+  extscalar = 0;
   array_flag = 1;
   size_array_rows = ntypes;
   size_array_cols = ntypes;
-  extarray = 1;
+  extarray = 0;
 
   local_matrix = new double[ntypes * ntypes];
   memory->create(matrix, ntypes, ntypes, "contact/types:matrix");

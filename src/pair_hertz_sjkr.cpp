@@ -176,12 +176,14 @@ PairHertzSJKR::PairHertzSJKR(LAMMPS *lmp) : Pair(lmp)
   fix_rigid = nullptr;
   comm_forward = 1;
 
-  // A fixed history fix ID (no instance number) so that read_restart in a fresh
-  // session finds the contact history written by a session that redefined the
-  // pair style; only a second live instance (pair hybrid) gets a numbered ID.
+  // History fix IDs that a fresh session reproduces, so that read_restart finds
+  // the contact history written by a session that redefined the pair style:
+  // the first live instance gets the plain ID, a further one (pair hybrid) the
+  // smallest free number from 2, not the process-wide instance count.
   history_id = HISTORY_ID;
-  if (modify->get_fix_by_id(history_id) || modify->get_fix_by_id(history_id + "_DUMMY"))
-    history_id += std::to_string(instance_me);
+  for (int k = 2; modify->get_fix_by_id(history_id) || modify->get_fix_by_id(history_id + "_DUMMY");
+       ++k)
+    history_id = HISTORY_ID + std::to_string(k);
 
   // placeholder that keeps the history fix at the position of the pair style
   fix_history = nullptr;
@@ -512,7 +514,8 @@ std::string PairHertzSJKR::read_table(const char *file, char **names, int n,
       }
       bad = parse_pair_keywords(keyed, entry.keys);
     }
-    if (bad.empty() && entry.keys.stiffness != PairKeywords::SPECIES) {
+    // an entry with the species' stiffness has kn = kt = 0 here: e, mu and C are checked
+    if (bad.empty()) {
       double v[NCOEFF];
       entry.keys.coefficients(v);
       bad = check_coefficients(v);

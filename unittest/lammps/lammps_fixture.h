@@ -171,6 +171,13 @@ inline std::string error_of(const std::string &block, MPI_Comm comm = MPI_COMM_W
         << "expected error matching '" << (pattern) << "', got '" << granlube_err << "'"; \
   } while (0)
 
+inline bool is_rank0()
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  return me == 0;
+}
+
 // a fresh directory made by rank 0, its name known to all ranks
 inline std::string shared_tempdir()
 {

@@ -3,6 +3,8 @@
 // 2 ranks), and rerun reproducing values computed during a run.
 #include "lammps_fixture.h"
 
+#include "utils.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -362,6 +364,32 @@ set type * diameter 1.0 mass 1.0
   EXPECT_EQ(lmp.global_scalar("ct"), 1.0);
   lmp.cmd("run 1");    // a new step counts anew
   EXPECT_EQ(lmp.global_scalar("ct"), 0.0);
+}
+
+TEST(Computes, ThermoPrintsContactsNotContactsPerAtom)
+{
+  // units lj normalizes extensive thermo values by the atom count (here 2)
+  const std::string dir = granlube_test::shared_tempdir();
+  const std::string name = dir + "/log.lammps";
+  {
+    Lammps lmp(MPI_COMM_WORLD, name);
+    lmp.cmds(kTwoBulk + "set type * diameter 1.0 mass 1.0\n" + kPair +
+             "compute ct all contact/types\nthermo_style custom step c_ct c_ct[1][1]\n"
+             "thermo_modify norm yes\nrun 0\n");
+  }
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (me != 0) return;
+  std::ifstream in(name);
+  std::string line;
+  std::vector<std::string> row;
+  while (std::getline(in, line))
+    if (line.find("Step") != std::string::npos && std::getline(in, line)) row = LAMMPS_NS::utils::split_words(line);
+  std::system(("rm -rf " + dir).c_str());
+  ASSERT_EQ(row.size(), 3U) << "no thermo line in the log";
+  EXPECT_EQ(std::stod(row[1]), 1.0);
+  EXPECT_EQ(std::stod(row[2]), 1.0);
 }
 
 TEST(Computes, ShortNeighborCutoffIsAnError)

@@ -263,6 +263,57 @@ TEST(ParallelConsistency, TwoRanksEqualOneRank)
   }
 }
 
+// Two hertz/sjkr in a hybrid, in a session that had a plain hertz/sjkr
+// before: a fresh session's read_restart must find both history fixes, so
+// that the split run equals the continuous one (the second instance has the
+// bulk-bulk contacts, which last; the lubricant flies off its bulk spheres)
+TEST(PairConsistency, RestartFindsTheHistoryOfEveryHybridInstance)
+{
+  const std::string dir = granlube_test::shared_tempdir();
+  // pair hybrid keeps its sub-styles' settings in a restart file, not their coefficients
+  const std::string coeffs = R"(
+pair_coeff 1 1 hertz/sjkr 2 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.3
+pair_coeff 1 2 hertz/sjkr 1 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.1 cohesion 8e4
+pair_coeff 2 2 hertz/sjkr 1 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.01
+)";
+  const std::string hybrid = "pair_style hybrid hertz/sjkr dt_check no hertz/sjkr dt_check no\n" + coeffs;
+  std::map<long, std::vector<double>> whole, split;
+  {
+    Lammps lmp;
+    lmp.cmds(mixture("on", kElasticPair + hybrid));
+    lmp.cmd(fmt::format("run {}", 2 * kSteps));
+    whole = lmp.gather("xu");
+  }
+  {
+    // the two instances split the pairs of one style: the same run
+    Lammps lmp;
+    lmp.cmds(mixture("on", kElasticPair));
+    lmp.cmd(fmt::format("run {}", 2 * kSteps));
+    EXPECT_LT(granlube_test::max_abs_diff(whole, lmp.gather("xu")), kRoundoff) << "hybrid != plain";
+  }
+  {
+    Lammps lmp;
+    lmp.cmds(mixture("on", kElasticPair + hybrid));
+    lmp.cmd(fmt::format("run {}", kSteps));
+    lmp.cmd("write_restart " + dir + "/hybrid.restart");
+  }
+  {
+    Lammps lmp;
+    lmp.cmds("atom_modify map array\n");
+    lmp.cmd("read_restart " + dir + "/hybrid.restart");
+    lmp.cmds(coeffs + kRestartFixes);
+    lmp.cmd(fmt::format("run {}", kSteps));
+    for (const char *id : {"NEIGH_HISTORY_HERTZ_SJKR", "NEIGH_HISTORY_HERTZ_SJKR2"})
+      EXPECT_NE(lmp.get()->modify->get_fix_by_id(id), nullptr) << id;
+    split = lmp.gather("xu");
+  }
+  EXPECT_LT(granlube_test::max_abs_diff(whole, split), kRoundoff);
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (me == 0) std::system(("rm -rf " + dir).c_str());
+}
+
 TEST(PairConsistency, OpenMPStyleEqualsSerialStyle)
 {
   if (!LAMMPS_NS::LAMMPS::is_installed_pkg("OPENMP")) GTEST_SKIP() << "LAMMPS without OPENMP";

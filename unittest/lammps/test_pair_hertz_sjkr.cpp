@@ -520,7 +520,8 @@ pair_coeff 2 2 kn 2e6 kt 2e6 e 0.05 mu 0.01
 timestep 5e-4
 run 0
 )");
-  if (log.empty()) return;    // rank 0 writes the log
+  if (!granlube_test::is_rank0()) return;    // rank 0 writes the log
+  ASSERT_FALSE(log.empty()) << "no log";
   // lube-lube t_H ~ 6.9e-4 and bulk-lube ~ 8e-4 exceed 5e-4/0.2; bulk-bulk ~ 9.7e-3 does not
   EXPECT_NE(log.find("of type pair 2 2"), std::string::npos) << log;
   EXPECT_NE(log.find("of type pair 1 2"), std::string::npos);
@@ -722,7 +723,8 @@ pair_coeff * * kn 2e6 kt 2e6 e 0.7 mu 0.3
 timestep 5e-4
 run 0
 )");
-  if (log.empty()) return;    // rank 0 writes the log
+  if (!granlube_test::is_rank0()) return;    // rank 0 writes the log
+  ASSERT_FALSE(log.empty()) << "no log";
   // atom 3 with itself: m* = 5e-5, R* = 0.03, Y* = 1.5e6
   const double t22 = 2.87 * std::pow(5e-5 * 5e-5 / (0.03 * 1.5e6 * 1.5e6), 0.2);
   EXPECT_NE(log.find(fmt::format("Hertz contact time {:.6g} of type pair 2 2", t22)), std::string::npos)

@@ -149,6 +149,10 @@ TEST(PairTable, MalformedEntriesNameTheLine)
       // ranges
       {"a b 7.1e6 9.13e6 1.5 0.1 0\n", "e must be in \\(0,1\\], got 1.5"},
       {"a b 7.1e6 9.13e6 0.3 0.1 -1\n", "cohesion must be >= 0, got -1"},
+      {"species a E_mod 1e7 nu 0.2\nspecies b E_mod 1e7 nu 0.2\na b e 1.5 mu 0.1\n",
+       "line 6 \\(a b\\): e must be in \\(0,1\\], got 1.5"},
+      {"species a E_mod 1e7 nu 0.2\nspecies b E_mod 1e7 nu 0.2\na b e 0.3 mu -0.1\n",
+       "line 6 \\(a b\\): mu must be >= 0, got -0.1"},
   };
   // the header is line 1, the good entries lines 2 and 3
   for (const auto &c : cases) {
