@@ -31,8 +31,9 @@ ComputeCoverageAtom::ComputeCoverageAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), area(Area::PROJECTED), coverage(nullptr), list(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute coverage/atom: group2-ID", error);
-  const int jgroup = group->find(arg[3]);
-  if (jgroup == -1) error->all(FLERR, "Compute coverage/atom group2 ID {} does not exist", arg[3]);
+  group2 = arg[3];
+  const int jgroup = group->find(group2);
+  if (jgroup == -1) error->all(FLERR, "Compute coverage/atom group2 ID {} does not exist", group2);
   jgroupbit = group->bitmask[jgroup];
 
   int iarg = 4;
@@ -69,6 +70,9 @@ ComputeCoverageAtom::~ComputeCoverageAtom()
 
 void ComputeCoverageAtom::init()
 {
+  const int jgroup = group->find(group2);
+  if (jgroup == -1) error->all(FLERR, "Compute coverage/atom group2 ID {} does not exist", group2);
+  jgroupbit = group->bitmask[jgroup];
   if (force->pair == nullptr)
     error->all(FLERR, "Compute coverage/atom requires a pair style to size its neighbor list");
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);

@@ -8,6 +8,8 @@
 
 #include "compute.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
 
 class ComputeCoverageAtom : public Compute {
@@ -24,6 +26,7 @@ class ComputeCoverageAtom : public Compute {
  private:
   enum class Area { PROJECTED, CAP };
   int nmax;
+  std::string group2;    // looked up again at init: LAMMPS' group delete checks only group-ID
   int jgroupbit;
   Area area;
   double *coverage;

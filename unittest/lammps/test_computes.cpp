@@ -392,6 +392,22 @@ TEST(Computes, ThermoPrintsContactsNotContactsPerAtom)
   EXPECT_EQ(std::stod(row[2]), 1.0);
 }
 
+TEST(Computes, DeletedGroup2IsAnErrorAtTheNextRun)
+{
+  // LAMMPS' group delete checks only a compute's own group; a new group may
+  // take group2's bit, and the compute must not count with it silently
+  const std::string deck = kTwoBulk + "set type * diameter 1.0 mass 1.0\n" + kPair +
+      "group lube type 2\ncompute cov all coverage/atom lube\ncompute s all reduce sum c_cov\n"
+      "thermo_style custom step c_s\nrun 0\ngroup lube delete\n";
+  EXPECT_LAMMPS_ERROR(deck + "group bulk type 1\nrun 0\n",
+                      "Compute coverage/atom group2 ID lube does not exist");
+  // defined again under its name, it is group2 again: no lubricant, no coverage
+  Lammps lmp;
+  lmp.cmds(deck + "group bulk type 1\ngroup lube type 2\nrun 0\n");
+  auto *cov = lmp.get()->modify->get_compute_by_id("s");
+  EXPECT_EQ(cov->scalar, 0.0);
+}
+
 TEST(Computes, ShortNeighborCutoffIsAnError)
 {
   // pair_style zero 0.1 sizes the list far below the contact distance 1
