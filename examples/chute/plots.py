@@ -65,7 +65,7 @@ def sweep_plots(outdir, results, spread=None):
     title = settings(results)
     for xkey, xlabel in (("Nr", r"$N_r$"), ("Nr_per_saturation", r"$N_r\,/\,4S^2$")):
         for name, ylabel, cols, logy in FIGURES:
-            fig, ax = plt.subplots(figsize=(5.6, 4.0))
+            fig, ax = plt.subplots(figsize=(7.6, 4.0))
             for coh, rows in sorted(series.items(), reverse=True):
                 rows = sorted(rows, key=lambda r: r["Nr"])
                 x = np.array([r[xkey] for r in rows])
@@ -94,9 +94,10 @@ def sweep_plots(outdir, results, spread=None):
                 ax.set_yscale("symlog", linthresh=1.0)
             ax.set_title(title, fontsize=7)
             widened = [legend for col, _, legend in cols if spread.get(col)]
+            # beside the axes: inside, it hid points wherever it went
             ax.legend(title="ringed: not steady" + (
                 "\nthin whiskers ({}): with the spread\nbetween preparations".format(", ".join(widened)) if widened else ""),
-                title_fontsize=6)
+                title_fontsize=6, fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
             fig.tight_layout()
             path = os.path.join(pdir, "{}_vs_{}.png".format(name, xkey))
             fig.savefig(path)
