@@ -73,6 +73,9 @@ endif()
 if(EXISTS /usr/bin/python3)
   add_test(NAME chute.findings COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/chute/test_findings.py)
   set_tests_properties(chute.findings PROPERTIES LABELS unit)
+  # the validation campaign's helpers (which runs stand, which run again) on hand-made runs
+  add_test(NAME chute.campaign COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/chute/test_campaign.py)
+  set_tests_properties(chute.campaign PROPERTIES LABELS unit)
 endif()
 
 # The examples: each collision deck run fresh on 1 and 2 ranks reproduces its

@@ -1,0 +1,158 @@
+#!/usr/bin/python3
+"""The validation campaign's helpers (doc/validation/campaign) on hand-made
+run directories: which decks a run flowed with, whether it felt amendment D's
+drag, the rain brake B of amendment D2 against the formula worked by hand,
+the sweep's completion tests (amendment B2) and the argument parsing of
+layout.py. These scripts decide which campaign runs stand and which run again."""
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+CAMPAIGN = os.path.join(ROOT, "doc", "validation", "campaign")
+sys.path.insert(0, CAMPAIGN)
+sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
+import layout  # noqa: E402
+import rain_check  # noqa: E402
+
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        failures.append(what)
+
+
+def command(deck, deckdir):
+    """A command line as sweep.py logs it in sweep.log."""
+    return "# /x/lmp -in {}/{} -var preset validation -var deckdir {} -var out /x/run -var S 10\n".format(
+        deckdir, deck, deckdir)
+
+
+def write_run(path, log_lines, done=True):
+    os.makedirs(path, exist_ok=True)
+    with open(os.path.join(path, "sweep.log"), "w") as f:
+        f.writelines(log_lines)
+    if done:
+        open(os.path.join(path, "analysis.done"), "w").close()
+
+
+def decks(tmp):
+    old, new = "/c/chute-90f630b-prep76596ce", "/c/chute-90f630b-prep76596ce-rainD"
+    # prepared with the old decks, resumed with D1's and flowed with both: the last flow's decks count
+    run = os.path.join(tmp, "resumed")
+    write_run(run, [command("in.prepare", old), command("in.prepare", new), command("in.flow", old), command("in.flow", new),
+                    "# block step ke h q_bulk mu v_bulk rain_fraction (block means)\n", command("in.analysis", old)])
+    check(rain_check.decks_of(run) == new, "decks_of: the last in.flow command's deckdir ({})".format(
+        rain_check.decks_of(run)))
+    run = os.path.join(tmp, "prepared_only")
+    write_run(run, [command("in.prepare", new), command("in.prepare", old)], done=False)
+    check(rain_check.decks_of(run) == old, "decks_of without a flow: the last command's deckdir")
+    check(rain_check.new_drag(run, new) and not rain_check.new_drag(run, old),
+          "new_drag: a -rainD deck folder is amendment D's drag, the old one is not")
+    run = os.path.join(tmp, "main_decks")
+    write_run(run, [command("in.flow", "/repo/examples/chute"),
+                    "in.chute.common: " + rain_check.NEW_DRAG + " (amendment D)\n"])
+    check(rain_check.new_drag(run, "/repo/examples/chute"), "new_drag: main's decks print the marker line")
+
+
+def snapshot(path, step, atoms):
+    with open(path, "w") as f:
+        f.write("ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\n".format(step, len(atoms)))
+        f.write("ITEM: BOX BOUNDS pp pp pp\n0 5\n0 5\n0 10\nITEM: ATOMS id x y z vx vy vz\n")
+        for row in atoms:
+            f.write(" ".join("{:g}".format(v) for v in row) + "\n")
+
+
+def brake(tmp):
+    # S = 10, one bulk sphere (top at z = 2) on the 5 x 5 base; lubricant: two
+    # in the zone (z > 3) with v_x = 10, one below it. W = (1 * 10^3 + 3) m_l g,
+    # D_x = 20 m_l g / rain_speed, so B = (20 - 2 sin 24) / (1003 sin 24)
+    # = (20 - 0.81347) / 407.956 = 0.047031
+    run = os.path.join(tmp, "rain")
+    write_run(run, [command("in.flow", "/c/chute-90f630b-prep76596ce")])
+    deck = dict(S="10", nbulk="1", W="5", angle="24", rain_speed="1.0")
+    with open(os.path.join(run, "params.json"), "w") as f:
+        json.dump(dict(deck=deck), f)
+    os.makedirs(os.path.join(run, "dump"))
+    base = [(k + 1, 0.5 + k % 5, 0.5 + k // 5, 0.5, 0, 0, 0) for k in range(25)]
+    atoms = base + [(26, 2.5, 2.5, 2.0, 1, 0, 0), (27, 1, 1, 4, 10, 0, -1), (28, 3, 3, 6, 10, 0, -1),
+                    (29, 1, 2, 2.5, 0, 0, 0)]
+    snapshot(os.path.join(run, "dump", "prod.0.txt"), 0, base + [(26, 2.5, 2.5, 2.0, 0, 0, 0)] + atoms[26:])
+    for step in (100, 200):
+        snapshot(os.path.join(run, "dump", "prod.{}.txt".format(step)), step, atoms)
+    c = rain_check.check(run)
+    sin = math.sin(math.radians(24))
+    check(abs(c["brake"] - 0.047031) < 2e-6 and abs(c["brake"] - (20 - 2 * sin) / (1003 * sin)) < 1e-12,
+          "rain brake B = {:.6f} (by hand 0.047031), zone share {:.3f} (2 of 3)".format(c["brake"], c["zone"]))
+    check(c["verdict"] == "braked" and c["snapshots"] == 2 and abs(c["zone"] - 2 / 3) < 1e-12,
+          "above B = 0.01 the run is braked; the first snapshot is left out")
+    with open(os.path.join(run, "sweep.log"), "a") as f:
+        f.write("in.chute.common: " + rain_check.NEW_DRAG + "\n")
+    c = rain_check.check(run)
+    check(c["brake"] == 0.0 and c["verdict"] == "stands", "a run with amendment D's drag has B = 0 and stands")
+
+
+def completion(tmp):
+    campaign = os.path.join(tmp, "campaign")
+    spec = layout.SCALES["5"]
+    names = [layout.run_name("5", n, 1) for n in spec["cohesive"]] + [layout.run_name("5", n, 0) for n in spec["dry"]]
+    sweep, first = os.path.join(campaign, spec["sweep"]), os.path.join(campaign, "superseded", spec["sweep"] + "-first")
+    # every point finished, the first one moved aside for its rerun
+    os.makedirs(os.path.join(first, names[0]))
+    for n in names:
+        write_run(os.path.join(sweep, n), [])
+    b1 = [sys.executable, os.path.join(CAMPAIGN, "b1_sweep.py"), "--campaign", campaign, "--S", "5"]
+    p = subprocess.run(b1 + ["--first-pass-done"], capture_output=True, text=True)
+    check(p.returncode == 0, "b1_sweep --first-pass-done: every first run finished ({})".format(p.stdout.strip()))
+    # the last point's run still flowing, and the rerun of the first not finished
+    os.remove(os.path.join(sweep, names[-1], "analysis.done"))
+    os.remove(os.path.join(sweep, names[0], "analysis.done"))
+    p = subprocess.run(b1 + ["--first-pass-done"], capture_output=True, text=True)
+    check(p.returncode == 1 and names[-1] in p.stdout and names[0] not in p.stdout,
+          "b1_sweep --first-pass-done: waits for {} only, whose first run is not finished ({})".format(
+              names[-1], p.stdout.strip()))
+    # --all-done: every point finished; a point moved aside was rerun (one that
+    # was not would be judged by aggregate.py, which these mock runs cannot feed)
+    for n in names:
+        os.makedirs(os.path.join(first, n), exist_ok=True)
+        open(os.path.join(sweep, n, "analysis.done"), "w").close()
+    p = subprocess.run(b1 + ["--all-done"], capture_output=True, text=True)
+    check(p.returncode == 0, "b1_sweep --all-done: complete when every rerun has finished ({})".format(p.stdout.strip()))
+    os.remove(os.path.join(sweep, names[2], "analysis.done"))
+    p = subprocess.run(b1 + ["--all-done"], capture_output=True, text=True)
+    check(p.returncode == 1 and p.stdout.strip().endswith("not complete: " + names[2]),
+          "b1_sweep --all-done: not complete while {}'s rerun runs ({})".format(names[2], p.stdout.strip()))
+    p = subprocess.run(b1 + ["--all-done", "--sweep", "sweepC4e4"], capture_output=True, text=True)
+    check(p.returncode == 2, "b1_sweep --sweep sweepC4e4 with --S 5 is refused (an S = 10 sweep)")
+
+
+def parsing():
+    argv = ["--S", "5", "--set", "C=2e4"]
+    check(layout.scale(argv) == "5" and argv == ["--set", "C=2e4"], "layout.scale takes --S 5 out of argv")
+    check(layout.scale(["--set", "C=1"]) == "10" and layout.scale(["--S", "7"]) is None,
+          "layout.scale: 10 without --S, None for a scale the campaign does not have")
+    argv = ["--sweep", "sweepC4e4", "--S", "10"]
+    check(layout.second_sweep(argv) == "sweepC4e4" and argv == ["--S", "10"], "layout.second_sweep takes --sweep out")
+    check(layout.second_sweep(["--sweep", "sweepX"]) == "" and layout.second_sweep(["--S", "10"]) is None,
+          "layout.second_sweep: '' for an unknown sweep, None without --sweep")
+    check(layout.run_name("10", 600, 0) == "S10_Nr600_coh0", "layout.run_name as sweep.py names runs")
+
+
+def main():
+    with tempfile.TemporaryDirectory() as tmp:
+        decks(tmp)
+        brake(tmp)
+        completion(tmp)
+    parsing()
+    print("{} failed".format(len(failures)) if failures else "all campaign helper checks passed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
