@@ -266,3 +266,54 @@ def report(rows, spread=None):
         lines.append("  {}: {}".format(name, verdict))
         lines += ["      " + e for e in evidence]
     return "\n".join(lines)
+
+
+def table(columns, spread=None):
+    """One Markdown table of every finding's verdict in several sweeps:
+    columns is a list of (heading, rows); the runs each sweep left out of its
+    trends (not steady) are named in the last line."""
+    judged = [(heading, judge(rows, spread) + trends(rows, spread)) for heading, rows in columns]
+    names = [name for name, _, _ in judged[0][1] if not name.startswith("(")] if judged else []
+    lines = ["| finding | " + " | ".join(h for h, _ in judged) + " |", "|---|" + "---|" * len(judged)]
+    for name in names:
+        lines.append("| {} | {} |".format(name, " | ".join(
+            next(v for n, v, _ in found if n == name) for _, found in judged)))
+    # N_r = 0 belongs to both series: named once
+    left = [", ".join(dict.fromkeys(e for n, _, ev in found if n.startswith("(") for e in ev)) or "-"
+            for _, found in judged]
+    lines.append("| not steady (left out) | {} |".format(" | ".join(left)))
+    return "\n".join(lines)
+
+
+def main(argv):
+    """findings.py [--spread NAME=R ...] HEADING=RESULTS.csv ...: the verdict table
+    of several sweeps (each sweep.py --collect's results.csv)."""
+    import csv
+    spread, columns = {}, []
+    k = 0
+    while k < len(argv):
+        if argv[k] == "--spread" and k + 1 < len(argv):
+            name, _, value = argv[k + 1].partition("=")
+            if name not in SPREAD_QUANTITIES:
+                print("findings.py: --spread takes one of {}, got {}".format(", ".join(SPREAD_QUANTITIES), name))
+                return 2
+            spread[name] = float(value)
+            k += 2
+            continue
+        heading, sep, path = argv[k].rpartition("=")
+        if not sep:
+            print(main.__doc__.strip())
+            return 2
+        with open(path, newline="") as f:
+            columns.append((heading, list(csv.DictReader(f))))
+        k += 1
+    if not columns:
+        print(main.__doc__.strip())
+        return 2
+    print(table(columns, spread))
+    return 0
+
+
+if __name__ == "__main__":
+    import sys
+    sys.exit(main(sys.argv[1:]))

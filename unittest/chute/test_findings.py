@@ -108,6 +108,18 @@ def main():
     text = findings.report(base)
     check("flow-rate maximum: yes" in text and "N_r = 100 exceeds against N_r = 20 and N_r = 300: +13.4, +7.1 SE"
           in text, "the report names the margins")
+    # the table of several sweeps: a column per sweep, a row per finding, the left-out runs last
+    unsteady = changed(changed(base, 3, steady="unbalanced"), 0, steady="unbalanced")
+    exact = [row(0, 1, 5.0, 0.375), row(100, 1, 6.25, 0.5), row(300, 1, 5.0, 0.375)]    # 2.0 exactly, above
+    lines = findings.table([("A", base), ("B", exact), ("C", unsteady)]).splitlines()
+    rows_of = {l.split(" | ")[0].lstrip("| "): [c.strip(" |") for c in l.split(" | ")[1:]] for l in lines[2:]}
+    check(lines[0] == "| finding | A | B | C |" and rows_of["flow-rate maximum"] == ["yes", "no", "undecided"]
+          and rows_of["lubrication at the maximum"] == ["yes", "no maximum", "no maximum"],
+          "table: the flux maximum yes / no (2.0 exactly) / undecided (N_r = 300 unbalanced) ({})".format(
+              rows_of.get("flow-rate maximum")))
+    check(rows_of["not steady (left out)"] == ["-", "-", "N_r = 0 (unbalanced), N_r = 300 (unbalanced)"]
+          and len(lines) == 2 + 12,
+          "table: 11 findings and the left-out runs, each named once ({})".format(rows_of.get("not steady (left out)")))
     trend_checks(check)
     return check.exit_status()
 
@@ -202,6 +214,7 @@ def trend_checks(check):
     check(trend_verdicts(dries)[name] == "yes" and trend_verdicts(changed(dries, 2, h=3.5))[name] == "no",
           "the dry series rises; a thinner layer at N_r = 300 (-10 SE) breaks it")
     check(trend_verdicts(dries[:1])[name] == "undecided", "only N_r = 0: undecided")
+
 
 
 if __name__ == "__main__":
