@@ -169,12 +169,76 @@ def main(build):
               and "cohesionEnergyDensity is given but the pair style has no 'cohesion sjkr'" in p.stderr,
               "cohesionEnergyDensity without 'cohesion sjkr' -> C = 0 and a warning")
 
-        # LIGGGHTS' tangential_reduce carries over; a setting without counterpart warns
+        # LIGGGHTS' tangential_reduce carries over; a setting that changes the forces is refused
+        # unless --force, which converts with a warning
         open(path, "w").write(SAMPLE.replace("rolling_friction cdt", "tangential_reduce on limitForce on"))
         p = run([path, "-o", "tr.sjkr"], tmp)
+        check(p.returncode == 2 and "setting 'limitForce on' is not mapped" in p.stderr and "--force" in p.stderr,
+              "limitForce on -> exit 2 naming --force ({})".format(p.stderr.strip()[-160:]))
+        p = run([path, "-o", "tr.sjkr", "--force"], tmp)
         check(p.returncode == 0 and "pair_style hertz/sjkr tangential_reduce yes" in p.stdout.splitlines()
-              and "setting 'limitForce on' is not mapped" in p.stderr,
-              "tangential_reduce on -> pair_style hertz/sjkr tangential_reduce yes; limitForce on warns")
+              and "converted without it (--force)" in p.stderr,
+              "tangential_reduce on -> pair_style hertz/sjkr tangential_reduce yes; --force converts limitForce on")
+        for model, text in (("model hooke", "model hooke is not mapped"),
+                            ("tangential no_history", "tangential no_history is not mapped"),
+                            ("tangential_damping off", "setting 'tangential_damping off' is not mapped"),
+                            ("cohesion sjkr2", "cohesion sjkr2 is not mapped")):
+            script = SAMPLE.replace("model hertz", model) if model.startswith("model") else \
+                SAMPLE.replace("tangential history", model) if model.startswith("tangential no") else \
+                SAMPLE.replace("cohesion sjkr", model) if model.startswith("cohesion") else \
+                SAMPLE.replace("rolling_friction cdt", model)
+            bad(script, [], text, "pair_style gran " + model)
+        open(path, "w").write(SAMPLE.replace("cohesion sjkr", "cohesion sjkr2"))
+        p = run([path, "-o", "s2.sjkr", "--explicit", "--force"], tmp)
+        check(p.returncode == 0 and all(float(r[6]) == 0.0 for r in table_lines(os.path.join(tmp, "s2.sjkr")))
+              and "cohesionEnergyDensity dropped (written as 0): cohesion sjkr2 is not mapped" in p.stderr,
+              "--force with cohesion sjkr2: C dropped, and said so (not 'LIGGGHTS ignores it')")
+
+        # LIGGGHTS' reading of a script, against the sample's table (ex.sjkr)
+        def same(script, what, args=()):
+            open(path, "w").write(script)
+            p = run([path, "-o", "same.sjkr", "--explicit", "--names", ",".join(names)] + list(args), tmp)
+            check(p.returncode == 0 and table_lines(os.path.join(tmp, "same.sjkr")) == table_lines(
+                os.path.join(tmp, "ex.sjkr")), "{}: the sample's table (exit {}: {})".format(
+                what, p.returncode, p.stderr.strip()[-160:]))
+        same(SAMPLE.replace("variable Yg equal 6.3e10", "variable Yg index 6.3e10\nvariable Yg index 9e9"),
+             "an index variable defined again keeps its first value")
+        same(SAMPLE.replace("variable Yg equal 6.3e10", "variable Y0 equal 6.3e10\nvariable Yg equal ${Y0}"),
+             "a variable defined from another")
+        same(SAMPLE.replace("youngsModulus peratomtype", "youngsModulus atomtype").replace(
+            "poissonsRatio peratomtype", "poissonsRatio vector").replace(
+            "coefficientRestitution peratomtypepair", "coefficientRestitution atomtypepair").replace(
+            "coefficientFriction peratomtypepair", "coefficientFriction matrix"),
+             "LIGGGHTS' synonyms atomtype, vector, atomtypepair, matrix")
+        # a larger fourth type in the properties than create_box's 3 types: the first 3 count
+        four = SAMPLE.replace("units si", "units si\ncreate_box 3 box").replace(
+            "1.5e8   # Pa", "1.5e8 1e9   # Pa").replace("0.25 0.4 0.45", "0.25 0.4 0.45 0.3").replace(
+            "coefficientFriction peratomtypepair 3 0.3 0.2 0.1 0.2 0.4 0.3 0.1 0.3 0.5",
+            "coefficientFriction peratomtypepair 4 0.3 0.2 0.1 0.9 0.2 0.4 0.3 0.9 0.1 0.3 0.5 0.9 0.9 0.9 0.9 0.9")
+        same(four, "create_box 3 with properties for 4 types")
+        bad(four.replace("create_box 3", "create_box 5"), [], "youngsModulus has 4 values for create_box's 5 atom types",
+            "create_box with more types than the properties")
+        # '&' ends a line only as its last printable character, comment or not (LIGGGHTS' input.cpp)
+        bad(SAMPLE.replace("0.1 0.3 0.5\n", "0.1 0.3 0.5 &  # row\n", 1), [], "'&' is not a number",
+            "'&' before a comment does not continue the line")
+        bad(SAMPLE.replace("fix m4", "# friction: &\nfix m4"), [], "no 'fix ... property/global coefficientFriction'",
+            "a comment ending in '&' swallows the next line")
+        # no gran pair style: the properties as given, cohesion too, and no false 'cohesion sjkr' claim
+        open(path, "w").write("\n".join(l for l in SAMPLE.splitlines() if not l.startswith(("pair_style", "fix m5"))))
+        p = run([path, "-o", "np.sjkr", "--explicit"], tmp)
+        check(p.returncode == 0 and "no 'pair_style gran' line" in p.stderr and "cohesion sjkr" not in p.stderr
+              and all(float(r[6]) == 0.0 for r in table_lines(os.path.join(tmp, "np.sjkr"))),
+              "no pair_style, no cohesion property: converted, C = 0 ({})".format(p.stderr.strip()[-160:]))
+        # include paths are relative to where LIGGGHTS runs (--cwd, default the script's directory)
+        os.makedirs(os.path.join(tmp, "sub"), exist_ok=True)
+        lines = SAMPLE.splitlines(keepends=True)
+        head, props = "".join(lines[:4]) + "include sub/mat.in\n", "".join(lines[4:])
+        open(os.path.join(tmp, "sub", "mat.in"), "w").write("include sub/pairs.in\n")
+        open(os.path.join(tmp, "sub", "pairs.in"), "w").write(props)
+        same(head, "nested includes relative to the script's directory")
+        os.makedirs(os.path.join(tmp, "elsewhere"), exist_ok=True)
+        p = run([path, "-o", "cwd.sjkr", "--cwd", os.path.join(tmp, "elsewhere")], tmp)
+        check(p.returncode == 2 and "cannot read sub/mat.in" in p.stderr, "--cwd elsewhere: the include is not there")
 
         if build:
             lammps_collision(build, tmp, check)
