@@ -20,6 +20,7 @@ the study's bidisperse chute (S = 10), as ratios measured in one invocation.
 """
 
 import argparse
+import hashlib
 import os
 import re
 import shutil
@@ -60,7 +61,11 @@ def lammps(args, lmp, np_=1, cwd=HERE):
 
 
 def prepare(nr, lmp, plugin):
-    tag = "nr{}_nb{}".format(nr, CONFIGS[nr])
+    # the name carries in.prepare's hash: a changed deck prepares anew instead
+    # of timing a configuration of the old one
+    with open(os.path.join(CHUTE, "in.prepare"), "rb") as f:
+        deck = hashlib.sha1(f.read()).hexdigest()[:8]
+    tag = "nr{}_nb{}_prep{}".format(nr, CONFIGS[nr], deck)
     cfg = os.path.join(HERE, "configs", tag + ".restart")
     if os.path.exists(cfg):
         return cfg

@@ -135,10 +135,10 @@ def main(build, mpiexec):
                                                "{} on {} rank(s)".format(name, ranks), check)
 
     # the physics the restitution deck shows: the deck prints the table's e,
-    # not a stale copy; and at dt = 1e-6 (a lubricant contact in ~400 steps)
+    # not a stale copy; and at dt = 1e-6 (the lubricant contact in 1041 steps)
     # the measured e is within 1% of the table's (pair_hertz_sjkr.rst: the
     # Tsuji damping gives e to 1% at any speed). At the deck's dt = 1e-5 the
-    # lubricant-lubricant contact lasts ~40 steps and e = 0.05 comes out 0.047.
+    # lubricant-lubricant contact lasts 105 steps and e = 0.05 comes out 0.047.
     table = table_restitution()
     pairs = {"bulk-bulk": ("bulk", "bulk"), "bulk-lube": ("bulk", "lube"), "lube-lube": ("lube", "lube")}
 
