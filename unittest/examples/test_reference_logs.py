@@ -18,6 +18,7 @@ the few thousand steps). Both are far below the 8 digits thermo prints and the
 rounding flip of the last digit. A larger difference is a changed result.
 """
 import glob
+import math
 import os
 import re
 import subprocess
@@ -94,12 +95,13 @@ def compare(ref_text, new_text, name, what, check):
     return new_results
 
 
-def table_restitution():
+def table_restitution(column=4):
+    """One column of the table's positional pair lines (kn kt e mu C = 2..6), by species pair."""
     e = {}
     for line in open(TABLE):
         words = line.split("#")[0].split()
         if len(words) == 7:
-            e[tuple(sorted(words[:2]))] = float(words[4])
+            e[tuple(sorted(words[:2]))] = float(words[column])
     return e
 
 
@@ -164,6 +166,19 @@ def main(build, mpiexec):
         check(abs(e - want) <= 0.01 * want,
               "{}: at dt = 1e-6 measured e = {} within 1% of the table's {}".format(pair, e, want))
 
+
+    # in.stick: the cohesive lubricant stays on its bulk sphere (a bounce would
+    # leave about the table's e = 0.3 of its speed) at the overlap where Hertz
+    # balances SJKR on the lens, kn sqrt(R* d) d = C 2 pi R* d, so d/R* =
+    # (2 pi C/kn)^2; the lens area's next order moves it by about d/R_l = 0.5%
+    kn, coh = (table_restitution(k)[("bulk", "lube")] for k in (2, 6))
+    stick = [re.search(r"speed after/before = (\S+), overlap delta/R\* = (\S+)", l)
+             for l in fresh.get(("stick", 1), []) if "with cohesion" in l]
+    speed, overlap = (float(stick[0].group(1)), float(stick[0].group(2))) if stick and stick[0] else (1.0, 0.0)
+    want = (2 * math.pi * coh / kn) ** 2
+    check(speed < 1e-3 and abs(overlap - want) <= 0.01 * want,
+          "in.stick: the cohesive lubricant stays on (speed after/before {}) at delta/R* = {} within 1% of "
+          "(2 pi C/kn)^2 = {:.5f}".format(speed, overlap, want))
     return check.exit_status()
 
 
