@@ -32,9 +32,7 @@ ComputeCoverageAtom::ComputeCoverageAtom(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute coverage/atom: group2-ID", error);
   group2 = arg[3];
-  const int jgroup = group->find(group2);
-  if (jgroup == -1) error->all(FLERR, "Compute coverage/atom group2 ID {} does not exist", group2);
-  jgroupbit = group->bitmask[jgroup];
+  jgroupbit = group2_bitmask();
 
   int iarg = 4;
   while (iarg < narg) {
@@ -68,11 +66,16 @@ ComputeCoverageAtom::~ComputeCoverageAtom()
 
 /* ---------------------------------------------------------------------- */
 
-void ComputeCoverageAtom::init()
+int ComputeCoverageAtom::group2_bitmask()
 {
   const int jgroup = group->find(group2);
   if (jgroup == -1) error->all(FLERR, "Compute coverage/atom group2 ID {} does not exist", group2);
-  jgroupbit = group->bitmask[jgroup];
+  return group->bitmask[jgroup];
+}
+
+void ComputeCoverageAtom::init()
+{
+  jgroupbit = group2_bitmask();
   if (force->pair == nullptr)
     error->all(FLERR, "Compute coverage/atom requires a pair style to size its neighbor list");
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);

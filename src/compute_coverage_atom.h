@@ -28,6 +28,7 @@ class ComputeCoverageAtom : public Compute {
   int nmax;
   std::string group2;    // looked up again at init: LAMMPS' group delete checks only group-ID
   int jgroupbit;
+  int group2_bitmask();
   Area area;
   double *coverage;
   class NeighList *list;

@@ -19,6 +19,12 @@ SWEEP = os.path.join(ROOT, "examples", "chute", "sweep.py")
 CHUTE = os.path.join(ROOT, "examples", "chute")
 
 
+def ke_per_atom_at_step10(lines):
+    """in.prepare's thermo KE per atom at step 10 (inf without that row)."""
+    at10 = [l.split() for k, l in enumerate(lines) if l.split()[:1] == ["10"] and "Step" in lines[k - 2]]
+    return float(at10[0][3]) if at10 else float("inf")
+
+
 def main(build):
     failures = []
 
@@ -128,8 +134,7 @@ def main(build):
                         "-var", "settle_block", "2e-4", "-var", "settle_max", "2e-4", "-log", "none"],
                        cwd=CHUTE, capture_output=True, text=True, env=env)
     lines = p.stdout.splitlines()
-    at10 = [l.split() for k, l in enumerate(lines) if l.split()[:1] == ["10"] and "Step" in lines[k - 2]]
-    keper = float(at10[0][3]) if at10 else float("inf")
+    keper = ke_per_atom_at_step10(lines)
     m_max = 1.15 ** 3    # d = 1.15 at mass 1 for d = 1
     check(p.returncode == 0 and keper <= 0.5 * m_max * (10 * 2e-5) ** 2,
           "in.prepare at S = 10, N_r = 1000: no neighbor overflow, no overlap (KE per atom {:.3g} after 10 steps, "
@@ -146,8 +151,7 @@ def main(build):
                         "-var", "settle_block", "4e-4", "-var", "settle_max", "4e-4", "-log", "none"],
                        cwd=CHUTE, capture_output=True, text=True, env=env)
     lines = p.stdout.splitlines()
-    at10 = [l.split() for k, l in enumerate(lines) if l.split()[:1] == ["10"] and "Step" in lines[k - 2]]
-    keper = float(at10[0][3]) if at10 else float("inf")
+    keper = ke_per_atom_at_step10(lines)
     check(p.returncode == 0 and "prepared: 30 bulk, 120 lubricant, 49 base spheres" in p.stdout
           and keper <= 0.5 * m_max * (10 * 4e-5) ** 2,
           "in.prepare -var W 7 -var nbulk 30 -var Nr 4: 30 bulk, 120 lubricant, 49 base spheres, no overlap "

@@ -95,7 +95,7 @@ def compare(ref_text, new_text, name, what, check):
     return new_results
 
 
-def table_restitution(column=4):
+def table_column(column):
     """One column of the table's positional pair lines (kn kt e mu C = 2..6), by species pair."""
     e = {}
     for line in open(TABLE):
@@ -141,7 +141,7 @@ def main(build, mpiexec):
     # the measured e is within 1% of the table's (pair_hertz_sjkr.rst: the
     # Tsuji damping gives e to 1% at any speed). At the deck's dt = 1e-5 the
     # lubricant-lubricant contact lasts 105 steps and e = 0.05 comes out 0.047.
-    table = table_restitution()
+    table = table_column(4)
     pairs = {"bulk-bulk": ("bulk", "bulk"), "bulk-lube": ("bulk", "lube"), "lube-lube": ("lube", "lube")}
 
     def measured(lines):
@@ -166,12 +166,11 @@ def main(build, mpiexec):
         check(abs(e - want) <= 0.01 * want,
               "{}: at dt = 1e-6 measured e = {} within 1% of the table's {}".format(pair, e, want))
 
-
     # in.stick: the cohesive lubricant stays on its bulk sphere (a bounce would
     # leave about the table's e = 0.3 of its speed) at the overlap where Hertz
     # balances SJKR on the lens, kn sqrt(R* d) d = C 2 pi R* d, so d/R* =
     # (2 pi C/kn)^2; the lens area's next order moves it by about d/R_l = 0.5%
-    kn, coh = (table_restitution(k)[("bulk", "lube")] for k in (2, 6))
+    kn, coh = (table_column(k)[("bulk", "lube")] for k in (2, 6))
     stick = [re.search(r"speed after/before = (\S+), overlap delta/R\* = (\S+)", l)
              for l in fresh.get(("stick", 1), []) if "with cohesion" in l]
     speed, overlap = (float(stick[0].group(1)), float(stick[0].group(2))) if stick and stick[0] else (1.0, 0.0)

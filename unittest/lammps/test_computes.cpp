@@ -377,10 +377,8 @@ TEST(Computes, ThermoPrintsContactsNotContactsPerAtom)
              "compute ct all contact/types\nthermo_style custom step c_ct c_ct[1][1]\n"
              "thermo_modify norm yes\nrun 0\n");
   }
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
   MPI_Barrier(MPI_COMM_WORLD);
-  if (me != 0) return;
+  if (!granlube_test::is_rank0()) return;    // rank 0 writes the log
   std::ifstream in(name);
   std::string line;
   std::vector<std::string> row;
