@@ -9,7 +9,10 @@ deck's measurement against potentials/paper_table2.sjkr.
 Tolerance: one unit in the last printed digit of the reference value. Why it
 is enough and not more: in these decks each sphere touches at most one other,
 so every per-atom force is a single pair term, identical whatever rank
-computes it (hertz/sjkr is exactly antisymmetric in i, j). What 2 ranks change
+computes it (hertz/sjkr is exactly antisymmetric in i, j); each deck's
+processors grid puts the two spheres of every contact on different ranks, so
+on 2 ranks the contact is computed against a ghost atom (its velocity and
+spin communicated, its history kept by the owner of i). What 2 ranks change
 is the order of the kinetic-energy sum over <= 6 positive terms, a relative
 rounding of at most 5 x 2^-53 ~ 6e-16; a different compiler or libm changes
 sqrt/pow by an ulp, and a two-body collision does not amplify it (~1e-13 after
@@ -105,6 +108,38 @@ def table_column(column):
     return e
 
 
+def hertz_impact(kn, e, meff, reff, v0, radius):
+    """The normal impact of doc/pair_hertz_sjkr.rst integrated on its own (RK4,
+    t_c/20000 per step): F = kn a d + 2 sqrt(5/6) |beta| sqrt(3/2 kn a m*) d',
+    a = sqrt(R* d), from d = 0 at speed v0 until d = 0 again. Returns e, the
+    pulling impulse over the net one (F < 0 near the end, from the damping) and
+    the |F|-weighted mean of d/(2 radius) (the shortening of the lever arm)."""
+    ln_e = math.log(e)
+    gamma = 2 * math.sqrt(5 / 6) * abs(ln_e / math.sqrt(ln_e ** 2 + math.pi ** 2)) * math.sqrt(1.5 * kn * meff)
+    h = 2.87 * (meff ** 2 / (reff * (0.75 * kn) ** 2 * v0)) ** 0.2 / 20000
+
+    def rate(d, v):
+        a = math.sqrt(reff * max(d, 0.0))
+        force = kn * a * d + gamma * math.sqrt(a) * v
+        return v, -force / meff, force
+
+    d, v, j_net, j_pull, j_abs, j_abs_d = 0.0, v0, 0.0, 0.0, 0.0, 0.0
+    while True:
+        k1 = rate(d, v)
+        k2 = rate(d + 0.5 * h * k1[0], v + 0.5 * h * k1[1])
+        k3 = rate(d + 0.5 * h * k2[0], v + 0.5 * h * k2[1])
+        k4 = rate(d + h * k3[0], v + h * k3[1])
+        force = k1[2]
+        j_net += force * h
+        j_pull += max(-force, 0.0) * h
+        j_abs += abs(force) * h
+        j_abs_d += abs(force) * d * h
+        d += h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+        v += h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+        if d <= 0.0:
+            return -v / v0, j_pull / j_net, j_abs_d / j_abs / (2 * radius)
+
+
 def main(build, mpiexec):
     check = Checklist()
 
@@ -133,8 +168,14 @@ def main(build, mpiexec):
                           name, ranks, p.returncode, "" if p.returncode == 0 else "\n" + text[-1500:] + p.stderr[-1500:]))
                 if p.returncode != 0:
                     continue
-                fresh[(name, ranks)] = compare(open(refs[0]).read(), text, name,
-                                               "{} on {} rank(s)".format(name, ranks), check)
+                ref_text = open(refs[0]).read()
+                # on 2 ranks each deck's processors grid puts a contact's two
+                # spheres on different ranks; the reference's grid is that one
+                grid = [re.findall(r"^\s*(\d+ by \d+ by \d+) MPI processor grid", t, re.M)
+                        for t in (ref_text, text)]
+                check(grid[0] == grid[1] and grid[0] and (ranks == 1 or grid[0][0] != "1 by 1 by 1"),
+                      "{} on {} rank(s): processor grid {} (reference {})".format(name, ranks, grid[1], grid[0]))
+                fresh[(name, ranks)] = compare(ref_text, text, name, "{} on {} rank(s)".format(name, ranks), check)
 
     # the physics the restitution deck shows: the deck prints the table's e,
     # not a stale copy; and at dt = 1e-6 (the lubricant contact in 1041 steps)
@@ -178,6 +219,51 @@ def main(build, mpiexec):
     check(speed < 1e-3 and abs(overlap - want) <= 0.01 * want,
           "in.stick: the cohesive lubricant stays on (speed after/before {}) at delta/R* = {} within 1% of "
           "(2 pi C/kn)^2 = {:.5f}".format(speed, overlap, want))
+
+    # in.oblique on a flat base (D_base 1000: the line of centres turns by
+    # 4e-5 rad during the contact, mixing 4e-5 J_n into J_t = 0.2 J_n, 0.02%)
+    # at dt = 1e-6 (t_c/7000): while a rigid sphere slides, J_t = mu int|F_n|
+    # = mu (J_n + 2 J_pull), and the torque l F_t with lever l = R - delta/2
+    # gives omega R/dv_t = 5/2 (1 - <delta>/2R), weighted by |F_n|; e as the
+    # impact integrated alone. Tolerance 0.05%: the turning
+    # above, the step (~1e-4) and the printed digits (< 3e-5).
+    mu, e_bed = (table_column(k)[("bed", "bulk")] for k in (5, 4))
+    d_base = 1000.0
+    e_want, pull, lever = hertz_impact(table_column(2)[("bed", "bulk")], e_bed, 1.0,
+                                       0.5 * 0.5 * d_base / (0.5 + 0.5 * d_base), 1.0, 0.5)
+    with tempfile.TemporaryDirectory() as tmp:
+        log = os.path.join(tmp, "log.flat")
+        subprocess.run([lmp, "-in", "in.oblique", "-log", log, "-screen", "none", "-var", "plugin", plugin,
+                        "-var", "dt", "1e-6", "-var", "D_base", str(d_base)], cwd=DECKS, capture_output=True,
+                       timeout=300)
+        lines = parse_log(open(log).read(), "oblique")[1] if os.path.exists(log) else []
+    got = [re.search(r"J_t/J_n = (\S+) .*omega R/dv_t = (\S+) .*slip after/before = (\S+), e = (\S+)", l)
+           for l in lines]
+    check(len(got) == 2 and all(got), "in.oblique -var D_base 1000 -var dt 1e-6 prints both impacts")
+    if len(got) == 2 and all(got):
+        (jr_slide, spin_slide, _, e_slide), (jr_stick, spin_stick, slip_stick, e_stick) = (
+            [float(x) for x in m.groups()] for m in got)
+
+        def near(value, want):
+            return abs(value - want) <= 5e-4 * want
+
+        want = mu * (1 + 2 * pull)
+        check(near(jr_slide, want), "in.oblique flat, sliding: J_t/J_n = {} within 0.05% of mu (1 + 2 J_pull/J_n) "
+              "= {:.5f} (J_pull/J_n = {:.4f} of the impact alone)".format(jr_slide, want, pull))
+        want = 2.5 * (1 - lever)
+        check(near(spin_slide, want), "in.oblique flat, sliding: omega R/dv_t = {} within 0.05% of 5/2 "
+              "(1 - <delta>/2R) = {:.4f}".format(spin_slide, want))
+        # sticking, F_t turns round as the contact springs back: no weighted
+        # lever to compare with; the rigid sphere's 5/2 within 1% (the lever
+        # is shorter by at most delta_max/2R = 0.23%)
+        check(abs(spin_stick - 2.5) <= 0.025, "in.oblique flat, sticking: omega R/dv_t = {} within 1% of "
+              "5/2".format(spin_stick))
+        check(jr_stick < 0.75 * mu and slip_stick < 0,
+              "in.oblique flat, sticking: J_t/J_n = {} well below mu = {} and the contact point springs back "
+              "(slip after/before {} < 0)".format(jr_stick, mu, slip_stick))
+        for what, e in (("sliding", e_slide), ("sticking", e_stick)):
+            check(near(e, e_want), "in.oblique flat, {}: e = {} within 0.05% of the impact alone, {:.4f}".format(
+                what, e, e_want))
     return check.exit_status()
 
 
