@@ -229,6 +229,18 @@ def main(build):
         check(p.returncode == 0 and "no 'pair_style gran' line" in p.stderr and "cohesion sjkr" not in p.stderr
               and all(float(r[6]) == 0.0 for r in table_lines(os.path.join(tmp, "np.sjkr"))),
               "no pair_style, no cohesion property: converted, C = 0 ({})".format(p.stderr.strip()[-160:]))
+        # LIGGGHTS stops at youngsModulus < 5e6 in SI units unless soft_particles yes: a warning here
+        soft = SAMPLE.replace("2e9 &", "4e6 &")
+        for script, warned, what in ((soft, True, "Y = 4e6 Pa in SI"),
+                                     (soft.replace("units si", "units si\nsoft_particles yes"), False,
+                                      "Y = 4e6 Pa with soft_particles yes"),
+                                     (soft.replace("units si", "units cgs"), False, "Y = 4e6 in cgs"),
+                                     (SAMPLE.replace("2e9 &", "5e6 &"), False, "Y = 5e6 Pa in SI")):
+            open(path, "w").write(script)
+            p = run([path, "-o", "soft.sjkr"], tmp)
+            says = "youngsModulus of type(s) 2 is below 5e6 Pa: LIGGGHTS stops" in p.stderr
+            check(p.returncode == 0 and says == warned, "{}: converted, {} ({})".format(
+                what, "warns that LIGGGHTS stops" if warned else "no LIGGGHTS-stops warning", p.stderr.strip()[-160:]))
         # include paths are relative to where LIGGGHTS runs (--cwd, default the script's directory)
         os.makedirs(os.path.join(tmp, "sub"), exist_ok=True)
         lines = SAMPLE.splitlines(keepends=True)
