@@ -63,6 +63,7 @@ void ComputeContactTypes::init()
     error->all(FLERR, "Compute {} requires a pair style to size its neighbor list", style);
   if (atom->ntypes != ntypes)
     error->all(FLERR, "Compute {}: number of atom types changed since it was defined", style);
+  granlube_detail::warn_dropped_pairs(lmp, style);
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);
 }
 

@@ -6,6 +6,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
@@ -33,6 +34,10 @@ ComputeCoverageAtom::ComputeCoverageAtom(LAMMPS *lmp, int narg, char **arg) :
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute coverage/atom: group2-ID", error);
   group2 = arg[3];
   jgroupbit = group2_bitmask();
+  // the covered fraction is of a sphere's surface; a disc's rim would be another formula
+  if (domain->dimension != 3)
+    error->all(FLERR, "Compute coverage/atom requires a 3d system (dimension {}): its coverage is a "
+               "fraction of a sphere's surface", domain->dimension);
 
   int iarg = 4;
   while (iarg < narg) {
@@ -78,6 +83,7 @@ void ComputeCoverageAtom::init()
   jgroupbit = group2_bitmask();
   if (force->pair == nullptr)
     error->all(FLERR, "Compute coverage/atom requires a pair style to size its neighbor list");
+  granlube_detail::warn_dropped_pairs(lmp, "coverage/atom");
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);
 }
 
@@ -99,6 +105,8 @@ void ComputeCoverageAtom::compute_peratom()
     vector_atom = coverage;
   }
 
+  // write_dump and variables evaluate without an init: group2 may be gone since
+  jgroupbit = group2_bitmask();
   granlube_detail::check_contact_range(lmp, "coverage/atom");
   // a sphere without surface has no covered fraction (1/R^2 would be inf)
   tagint point = MAXTAGINT, point_all;

@@ -174,6 +174,19 @@ run 0
     for (const auto &[id, c] : same1)
       if (c == 4.0 && other.at(id) == 2.0) ones++;
     EXPECT_EQ(ones, 108);
+    // the per-atom counts of group one's atoms (type 1: 4 type-1 and 2 type-2
+    // neighbours); the other atoms get 0 whatever they touch
+    lmp.cmds("compute ctag one contact/types/atom\nrun 0\n");
+    const auto zg = lmp.peratom("ctag", 2), zg1 = lmp.peratom("ctag", 0), zg2 = lmp.peratom("ctag", 1);
+    int in_one = 0;
+    for (const auto &[id, zi] : zg) {
+      const bool odd = other.at(id) == 4.0;    // type 2: 4 type-2 neighbours in its layer
+      ASSERT_EQ(zi, odd ? 0.0 : 6.0) << "atom " << id << " " << var.newton << " " << var.neighbor;
+      ASSERT_EQ(zg1.at(id), odd ? 0.0 : 4.0);
+      ASSERT_EQ(zg2.at(id), odd ? 0.0 : 2.0);
+      in_one += !odd;
+    }
+    EXPECT_EQ(in_one, 108);
     double **g = lmp.global_array("ctg");
     EXPECT_DOUBLE_EQ(g[0][0], n);
     EXPECT_DOUBLE_EQ(g[0][1], n);
@@ -206,6 +219,9 @@ atom_style atomic
 region box block -2 2 -2 2 -2 2
 create_box 2 box
 )";
+  EXPECT_LAMMPS_ERROR("dimension 2\nboundary p p p\n" + box.substr(box.find("atom_style")) +
+                          "compute c all coverage/atom lube\n",
+                      "Compute coverage/atom requires a 3d system \\(dimension 2\\)");
   EXPECT_LAMMPS_ERROR(atomic + "compute c all coverage/atom all\n", "requires atom style sphere");
   EXPECT_LAMMPS_ERROR(atomic + "compute c all contact/types\n", "requires atom style sphere");
 }
@@ -399,6 +415,12 @@ TEST(Computes, DeletedGroup2IsAnErrorAtTheNextRun)
       "thermo_style custom step c_s\nrun 0\ngroup lube delete\n";
   EXPECT_LAMMPS_ERROR(deck + "group bulk type 1\nrun 0\n",
                       "Compute coverage/atom group2 ID lube does not exist");
+  // write_dump evaluates a compute the run did not use with no init in between:
+  // group2 is looked up there too
+  const std::string unused = kTwoBulk + "set type * diameter 1.0 mass 1.0\n" + kPair +
+      "group lube type 2\ncompute cov all coverage/atom lube\nrun 0\ngroup lube delete\n";
+  EXPECT_LAMMPS_ERROR(unused + "group walls type 1\nwrite_dump all custom /dev/null id c_cov\n",
+                      "Compute coverage/atom group2 ID lube does not exist");
   // defined again under its name, it is group2 again: no lubricant, no coverage
   Lammps lmp;
   lmp.cmds(deck + "group bulk type 1\ngroup lube type 2\nrun 0\n");
@@ -436,6 +458,57 @@ group all2 type 1
                         fmt::format("Compute {}: the neighbor list reaches 0.4, less than the contact "
                                     "distance 1 of the largest spheres",
                                     name));
+    // 0.8 + skin 0.3 reaches past 1, but the list is reused between builds while
+    // spheres close in by up to the skin: it must reach 1.3
+    std::string zero08 = lattice;
+    zero08.replace(zero08.find("pair_style zero 0.1"), 19, "pair_style zero 0.8");
+    EXPECT_LAMMPS_ERROR(zero08 + fmt::format("compute c all {}\n{}thermo_style custom step {}\nrun 0\n",
+                                             style, reduce, reduce.empty() ? "c_c" : "c_cc"),
+                        fmt::format("Compute {}: the neighbor list reaches 1.1, less than the contact "
+                                    "distance 1 of the largest spheres plus the skin 0.3",
+                                    name));
+  }
+  // a cutoff of 2 R_max is enough: every sphere of the lattice has its 6 contacts
+  Lammps lmp;
+  std::string zero1 = lattice;
+  zero1.replace(zero1.find("pair_style zero 0.1"), 19, "pair_style zero 1.0");
+  lmp.cmds(zero1 + "compute c all contact/types\nthermo_style custom step c_c\nrun 0\n");
+  EXPECT_DOUBLE_EQ(lmp.global_scalar("c"), 3.0 * 64);
+}
+
+TEST(Computes, ExcludedPairsAreWarnedAbout)
+{
+  // neigh_modify exclude and include drop pairs from the computes' lists too
+  const std::string tmp = granlube_test::shared_tempdir();
+  const struct {
+    const char *setting, *warning;
+  } cases[] = {{"neigh_modify exclude type 1 1\n", "neigh_modify exclude removes pairs"},
+               {"atom_modify first grp\nneigh_modify include grp\n", "neigh_modify include leaves atoms"},
+               {"", ""}};
+  int k = 0;
+  for (const auto &c : cases) {
+    for (const char *style : {"contact/types", "coverage/atom all"}) {
+      const std::string log = fmt::format("{}/log.{}", tmp, k++);
+      {
+        Lammps lmp(MPI_COMM_WORLD, log);
+        lmp.cmds(std::string("units lj\natom_style sphere\ncomm_modify vel yes\n") +
+                 "region box block -3 3 -3 3 -3 3\ncreate_box 2 box\ngroup grp type 1\n" + c.setting +
+                 "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 0.99 0 0\n"
+                 "set type * diameter 1.0 mass 1.0\n" + kPair +
+                 fmt::format("compute c all {}\nrun 0\n", style));
+      }
+      // rank 0 writes the log and warns
+      MPI_Barrier(MPI_COMM_WORLD);
+      if (!granlube_test::is_rank0()) continue;
+      std::ifstream in(log);
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const std::string name = std::string(style).substr(0, std::string(style).find(' '));
+      if (*c.warning)
+        EXPECT_NE(text.find(fmt::format("WARNING: Compute {}: {}", name, c.warning)), std::string::npos)
+            << style << " with " << c.setting;
+      else
+        EXPECT_EQ(text.find("WARNING: Compute"), std::string::npos) << style << ": " << text;
+    }
   }
 }
 
