@@ -135,6 +135,10 @@ def snapshot_plots(plt, outdir, results):
     path = os.path.join(outdir, "plots", "snapshots.png")
     fig.savefig(path)
     plt.close(fig)
+    # rendered spheres: 64 colours look the same at a fifth of the file size
+    # (PIL comes with matplotlib)
+    from PIL import Image
+    Image.open(path).convert("RGB").quantize(colors=64).save(path, optimize=True)
     return [path]
 
 
