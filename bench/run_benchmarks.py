@@ -39,7 +39,11 @@ import chute_driver as cd  # noqa: E402
 CONFIGS = {20: 200, 100: 200, 300: 50}
 STYLES = ["sjkr", "sjkr_dry", "granular", "hertz_history"]
 SKINS = [0.1, 0.05, 0.03]
-SECTIONS = ["styles", "skin", "parallel", "kernel"]
+SECTIONS = ["styles", "skin", "parallel", "kernel", "callgrind"]
+# callgrind counts only inside each contender's compute() (exact, so one run each)
+COMPUTE = {"sjkr": "LAMMPS_NS::PairHertzSJKR::compute*", "sjkr_dry": "LAMMPS_NS::PairHertzSJKR::compute*",
+           "granular": "LAMMPS_NS::PairGranular::compute*",
+           "hertz_history": "LAMMPS_NS::PairGranHertzHistory::compute*"}
 
 
 LAUNCHER = [cd.DEFAULT_LAUNCHER]
@@ -132,6 +136,20 @@ def cpu_speed_ratio(cfg, lmp, plugin):
     return max(loops) / min(loops)
 
 
+def instructions(cfg, style, lmp, plugin, steps):
+    """Instructions executed in the contender's compute() over a static run of
+    10 + steps steps (callgrind; every call, setups included), and the atoms."""
+    out = os.path.join(HERE, "results", "callgrind.{}.{}.out".format(os.path.basename(cfg)[:-8], style))
+    cmd = ["valgrind", "--tool=callgrind", "--toggle-collect=" + COMPUTE[style], "--callgrind-out-file=" + out,
+           lmp] + bench_args(cfg, style, plugin, steps=steps, warmup=10)
+    p = subprocess.run(cmd, cwd=HERE, capture_output=True, text=True, env=env())
+    totals = re.search(r"^totals:\s+(\d+)", open(out).read(), re.M) if os.path.exists(out) else None
+    if p.returncode != 0 or not totals:
+        sys.stderr.write(p.stdout[-4000:] + p.stderr[-2000:])
+        raise SystemExit("run_benchmarks: callgrind failed: " + " ".join(cmd))
+    return int(totals.group(1)), int(LOOP.findall(p.stdout)[-1][3])
+
+
 def median_of(runs, key):
     return statistics.median(r[key] for r in runs)
 
@@ -148,12 +166,16 @@ def main(argv):
     ap.add_argument("--launcher", default=cd.DEFAULT_LAUNCHER,
                     help="MPI launcher for the 2-rank cases, {np} is replaced (default '%(default)s')")
     ap.add_argument("--out", help="the Markdown table (default bench/results/benchmarks.md)")
-    ap.add_argument("--sections", nargs="+", choices=SECTIONS, default=SECTIONS,
+    ap.add_argument("--sections", nargs="+", choices=SECTIONS, default=SECTIONS[:4],
                     help="what to run: the contenders and neighbor bin/multi per configuration, "
-                         "the skin scan, 1 against 2 ranks and threads, the kernel micro-benchmark")
+                         "the skin scan, 1 against 2 ranks and threads, the kernel micro-benchmark "
+                         "(default); callgrind: instruction counts of each contender's compute() "
+                         "per configuration (valgrind, ~10 minutes)")
+    ap.add_argument("--callgrind-steps", type=int, default=200,
+                    help="steps after the 10-step warm-up per callgrind run (default %(default)s)")
     a = ap.parse_args(argv)
-    if a.repeats < 1 or a.steps < 1:
-        cd.die("run_benchmarks.py", "--repeats and --steps must be >= 1")
+    if a.repeats < 1 or a.steps < 1 or a.callgrind_steps < 1:
+        cd.die("run_benchmarks.py", "--repeats, --steps and --callgrind-steps must be >= 1")
     try:
         cd.launcher_prefix(a.launcher, 2)
     except cd.UsageError as e:
@@ -247,13 +269,31 @@ def main(argv):
             dyn_lines.append("| {} | {:.2f} | {:.3f} | {:.2f} | {:.2f} | {:.2f} |".format(
                 rep + 1, ratios[rep], t1, t1 / par[cols][rep]["loop"], t1 / par[slabs][rep]["loop"],
                 par[omp1][rep]["loop"] / par[omp2][rep]["loop"]))
+    counts = []
+    if "callgrind" in a.sections:
+        if not shutil.which("valgrind"):
+            cd.die("run_benchmarks.py", "--sections callgrind needs valgrind (Debian: apt-get install valgrind)")
+        counts = ["", "| N_r | atoms | " + " | ".join(STYLES) + " | sjkr / granular | sjkr / hertz_history | "
+                  "cohesion cost |", "|---" * (len(STYLES) + 5) + "|"]
+        for nr in a.configs:
+            cfg = prepare(nr, a.lmp, a.plugin)
+            runs = {s: instructions(cfg, s, a.lmp, a.plugin, a.callgrind_steps) for s in STYLES}
+            n, atoms = {s: r[0] for s, r in runs.items()}, runs["sjkr"][1]
+            print("N_r {} instructions in compute(): {}".format(nr, ", ".join(
+                "{} {:,}".format(s, n[s]) for s in STYLES)), flush=True)
+            counts.append("| {} | {} | {} | {:.2f} | {:.2f} | {:+.1f}% |".format(
+                nr, atoms, " | ".join("{:,}".format(n[s]) for s in STYLES), n["sjkr"] / n["granular"],
+                n["sjkr"] / n["hertz_history"], 100 * (n["sjkr"] / n["sjkr_dry"] - 1)))
+        counts.append("")
+        counts.append("Instructions in each contender's `compute()` (callgrind `--toggle-collect`), static mode, "
+                      "10 + {} steps.".format(a.callgrind_steps))
     kernel = []
     bench_kernel = os.path.join(ROOT, "build", "bench_kernel")
     if "kernel" in a.sections and os.path.exists(bench_kernel):
         p = subprocess.run([bench_kernel, "--benchmark_repetitions=3",
                             "--benchmark_report_aggregates_only=true"], capture_output=True, text=True)
         kernel = ["", "```", p.stdout.strip(), "```"]
-    text = "\n".join(lines + dyn_lines + kernel) + "\n"
+    text = "\n".join(lines + dyn_lines + counts + kernel) + "\n"
     path = a.out or os.path.join(HERE, "results", "benchmarks.md")
     open(path, "w").write(text)
     print(text)

@@ -84,7 +84,7 @@ if(LAMMPS_EXECUTABLE AND EXISTS /usr/bin/python3 AND NOT GRANLUBE_SANITIZE)
   add_test(NAME examples.reference_logs
            COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/examples/test_reference_logs.py
                    ${CMAKE_BINARY_DIR} ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(examples.reference_logs PROPERTIES LABELS workflow ENVIRONMENT "${_mpi_env}" TIMEOUT 300)
+  set_tests_properties(examples.reference_logs PROPERTIES LABELS workflow ENVIRONMENT "${_mpi_env}" TIMEOUT 600)
   # a converted table in LAMMPS gives the LIGGGHTS restitution
   add_test(NAME tools.liggghts2sjkr_lammps
            COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/tools/test_liggghts2sjkr.py ${CMAKE_BINARY_DIR})

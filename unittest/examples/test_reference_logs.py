@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Runs every examples/collision deck fresh on 1 and 2 MPI ranks and checks
 that its thermo output and its printed result lines reproduce the reference
-logs log.<date>.<name>.g++.1 and .2 beside it; then checks the restitution
-deck's measurement against potentials/paper_table2.sjkr.
+logs log.<date>.<name>.g++.1 and .2 beside it; then checks the restitution,
+stick and oblique decks' measurements against the table and the mechanics;
+then the structure of examples/chute's reference logs (chute_logs).
 
     test_reference_logs.py BUILD_DIR MPIEXEC
 
@@ -33,6 +34,7 @@ sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(ROOT, "unittest"))
 from checklist import Checklist  # noqa: E402
 DECKS = os.path.join(ROOT, "examples", "collision")
+CHUTE = os.path.join(ROOT, "examples", "chute")
 TABLE = os.path.join(ROOT, "potentials", "paper_table2.sjkr")
 NUM = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
@@ -264,7 +266,50 @@ def main(build, mpiexec):
         for what, e in (("sliding", e_slide), ("sticking", e_stick)):
             check(near(e, e_want), "in.oblique flat, {}: e = {} within 0.05% of the impact alone, {:.4f}".format(
                 what, e, e_want))
+    chute_logs(lmp, plugin, mpiexec, check)
     return check.exit_status()
+
+
+def chute_logs(lmp, plugin, mpiexec, check):
+    """examples/chute's reference logs (in.prepare, in.flow, in.analysis with
+    the test preset, 1 and 2 ranks): a fresh run has the same thermo blocks,
+    columns, steps and atom counts. The values are not compared: the cell
+    settles and flows chaotically, so round-off (another compiler, libm or
+    CPU) grows to O(1) within the run, and in.prepare's random choices depend
+    on the rank count; the deviation is printed for the reader."""
+    for ranks in (1, 2):
+        with tempfile.TemporaryDirectory() as tmp:
+            for name in ("prepare", "flow", "analysis"):
+                refs = glob.glob(os.path.join(CHUTE, "log.*.{}.g++.{}".format(name, ranks)))
+                check(len(refs) == 1, "chute {}: one reference log log.<date>.{}.g++.{}".format(name, name, ranks))
+                if len(refs) != 1:
+                    continue
+                log = os.path.join(tmp, "log.{}".format(name))
+                cmd = [lmp, "-in", "in." + name, "-var", "preset", "test", "-var", "plugin", plugin,
+                       "-var", "out", os.path.join(tmp, "run"), "-log", log, "-screen", "none"]
+                if ranks == 2:
+                    cmd = [mpiexec, "-np", "2", "--oversubscribe"] + cmd
+                p = subprocess.run(cmd, cwd=CHUTE, capture_output=True, text=True, timeout=600)
+                text = open(log).read() if os.path.exists(log) else ""
+                what = "chute {} on {} rank(s)".format(name, ranks)
+                check(p.returncode == 0 and "Total wall time" in text, "{} runs to the end (exit {}){}".format(
+                    what, p.returncode, "" if p.returncode == 0 else "\n" + text[-1500:] + p.stderr[-1500:]))
+                if p.returncode != 0:
+                    break
+                ref_blocks, new_blocks = parse_log(open(refs[0]).read(), name)[0], parse_log(text, name)[0]
+                same = len(ref_blocks) == len(new_blocks) > 0
+                deviation = 0.0
+                for (rh, rrows), (nh, nrows) in zip(ref_blocks, new_blocks):
+                    same = same and rh == nh and len(rrows) == len(nrows)
+                    for rrow, nrow in zip(rrows, nrows):
+                        for col, r, n in zip(rh, rrow, nrow):
+                            if col in ("Step", "Time", "Atoms"):
+                                same = same and same_number(r, n)
+                            elif float(r) != 0.0 or float(n) != 0.0:
+                                deviation = max(deviation, abs(float(n) - float(r)) / max(abs(float(r)), abs(float(n))))
+                check(same, "{}: {} thermo blocks with the reference's columns, steps and atom counts "
+                      "(largest relative deviation of the other values {:.2g}, not compared)".format(
+                          what, len(ref_blocks), deviation))
 
 
 if __name__ == "__main__":
