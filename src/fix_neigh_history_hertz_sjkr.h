@@ -7,12 +7,10 @@
    written by the restart command at the end of a step, but wrong for the
    write_restart command: it has just migrated atoms and rebuilt ghosts, so
    the list no longer matches the atoms (lammps/lammps#3022 and the note in
-   write_restart.cpp). The stock guard "during a run" does not tell the two
-   apart under run N every M "write_restart ...", whose commands execute
-   while update->whichflag is still set. This fix tracks where the current
-   history is instead: post_run() (end of every run and of every run-every
-   chunk) leaves it in the per-atom arrays, which travel with migrating
-   atoms; a new neighbor list (post_neighbor) makes the list the current copy.
+   write_restart.cpp). This fix tracks where the current history is
+   instead: post_run() (end of every run and of every run-every chunk)
+   leaves it in the per-atom arrays, which travel with migrating atoms; a
+   new neighbor list (post_neighbor) makes the list the current copy.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_NEIGH_HISTORY_HERTZ_SJKR_H

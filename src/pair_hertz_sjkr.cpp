@@ -680,7 +680,7 @@ double PairHertzSJKR::init_one(int i, int j)
   if (!setflag[i][j])
     error->all(FLERR,
                "Pair style hertz/sjkr: coefficients for type pair {} {} are not set (no mixing: "
-               "every pair that can meet needs a pair_coeff line or a file entry)",
+               "every type pair needs a pair_coeff line or a file entry, also pairs that never meet)",
                i, j);
 
   // fix adapt writes the [i][j] entries through extract(): check them again
@@ -784,6 +784,14 @@ void PairHertzSJKR::reset_dt()
 
 /* ---------------------------------------------------------------------- */
 
+void PairHertzSJKR::pair_write_error()
+{
+  error->one(FLERR,
+             "Pair style hertz/sjkr does not support pair_write: its contact force depends on the "
+             "spheres' radii, velocities and contact history, not on their distance alone "
+             "(single() serves compute pair/local)");
+}
+
 void PairHertzSJKR::same_position_error(int i, int j)
 {
   error->one(FLERR, "Pair style hertz/sjkr: atoms {} and {} are at the same position", atom->tag[i],
@@ -836,8 +844,15 @@ double PairHertzSJKR::single(int i, int j, int itype, int jtype, double rsq, dou
 {
   fforce = 0.0;
   for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
+  // pair_write asks for atoms 0 and 1 at a distance of its own: a contact
+  // force that depends on radii, velocities and history has no such table
+  const int nall = atom->nlocal + atom->nghost;
+  if (i >= nall || j >= nall) pair_write_error();
   double **x = atom->x;
   for (int k = 0; k < 3; k++) svector[9 + k] = x[i][k] - x[j][k];
+  const double rsq_atoms =
+      svector[9] * svector[9] + svector[10] * svector[10] + svector[11] * svector[11];
+  if (fabs(rsq - rsq_atoms) > 1e-10 * rsq_atoms) pair_write_error();
   const double radi = atom->radius[i];
   const double radj = atom->radius[j];
   if (rsq >= (radi + radj) * (radi + radj) || factor_lj == 0.0) return 0.0;

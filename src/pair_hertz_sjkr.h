@@ -77,6 +77,7 @@ class PairHertzSJKR : public Pair {
   std::string read_table(const char *, char **, int, std::vector<double> &, std::vector<int> &);
   void check_timestep();
   const double *find_history(int i, int j, double &sign);
+  [[noreturn]] void pair_write_error();
   [[noreturn]] void same_position_error(int i, int j);
 
   // the kernel's input for pair i,j; dx = x_i - x_j, rsq = |dx|^2

@@ -334,6 +334,26 @@ run 0
   EXPECT_NEAR(lmp.eval("c_p[5]") * vol, -0.3 * fz, 1e-10 * std::fabs(fn));
 }
 
+TEST(PairHertzSJKR, PairWriteIsAnError)
+{
+  // pair_write calls single() for atoms 0 and 1 at distances of its own; the
+  // contact force is not a function of distance (without atoms the cutoff
+  // from the radii is 0, and LAMMPS calls no single() at all)
+  const std::string message = "Pair style hertz/sjkr does not support pair_write";
+  const std::string write = "pair_write 1 2 10 r 0.3 0.55 /dev/null HERTZ_SJKR\n";
+  const std::string two = fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 2 single 0.3 0.4 0.2
+set atom 1 diameter 1.0 mass 1.0
+set atom 2 diameter 0.1 mass {}
+)",
+                                      kLubeMass);
+  EXPECT_LAMMPS_ERROR(two_type_setup("8e4") + two + write, message);
+  // one atom on this rank: atom 1 is not there to read
+  EXPECT_LAMMPS_ERROR(
+      two_type_setup("8e4") + two + "group lubegrp type 2\ndelete_atoms group lubegrp\n" + write, message);
+}
+
 TEST(PairHertzSJKR, SlidingContactKeepsItsDisplacementOnTheCoulombLimit)
 {
   // A spinning bulk sphere grazing another, e = 1 (no damping, so the normal
