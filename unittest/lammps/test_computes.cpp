@@ -534,3 +534,38 @@ run 0
 )",
                       "Compute coverage/atom: atom 2 in group lube has diameter 0");
 }
+
+TEST(Computes, FrozenPairsUnderMultiAreFoundInASharedCollection)
+{
+  // two overlapping frozen base spheres: the pair style gives type pair 3-3
+  // no reach, so under neighbor multi only a collection that also holds a
+  // moving type searches them (doc/compute_contact_types.rst)
+  const std::string deck = R"(
+units lj
+atom_style sphere
+atom_modify map array
+region box block -4 4 -4 4 -4 4
+create_box 3 box
+create_atoms 3 single 0 0 0
+create_atoms 3 single 0.99 0 0
+create_atoms 1 single 0 2.5 0
+create_atoms 2 single 0 -2.5 0
+set type 1*3 diameter 1.0
+set type 2 diameter 0.1
+set group all density 1.9
+group bed type 3
+fix f bed freeze
+pair_style hertz/sjkr dt_check no
+)" + fmt::format("pair_coeff * * {}/paper_table2.sjkr bulk lube bed\n", granlube_test::potentials_dir());
+  const struct {
+    const char *neighbor;
+    double contacts;
+  } cases[] = {{"comm_modify mode single vel yes\nneighbor 0.05 bin\n", 1.0},
+               {"neighbor 0.05 multi\ncomm_modify mode multi vel yes\nneigh_modify collection/type 2 1,3 2\n", 1.0},
+               {"neighbor 0.05 multi\ncomm_modify mode multi vel yes\nneigh_modify collection/type 3 1 2 3\n", 0.0}};
+  for (const auto &c : cases) {
+    Lammps lmp;
+    lmp.cmds(deck + c.neighbor + "compute ct all contact/types\nthermo_style custom step c_ct[3][3]\nrun 0\n");
+    EXPECT_EQ(lmp.global_array("ct")[2][2], c.contacts) << c.neighbor;
+  }
+}
