@@ -316,10 +316,28 @@ TEST(ContactMath, CoverageFractions)
 {
   // projected circle of a d=0.1 sphere over a d=1 sphere: 1/400
   EXPECT_DOUBLE_EQ(coverage_projected(0.5, 0.05), 1.0 / 400.0);
-  // cap fraction h/(2R): compare with the cap height from the intersection plane
-  const double ri = 0.5, rj = 0.05, r = 0.54;
-  const double x = (r * r + ri * ri - rj * rj) / (2.0 * r);
-  EXPECT_NEAR(coverage_cap(ri, rj, r), (ri - x) / (2.0 * ri), 1e-15);
+  // cap fraction: the share of sphere i's surface inside sphere j, summed
+  // over polar bands (area fraction sin(t) dt / 2 at angle t from the line of
+  // centres, inside when its point is nearer than rj to j's centre); the
+  // midpoint rule misplaces at most the one band at the cap's edge
+  const int bands = 200000;
+  const double dt = M_PI / bands;
+  auto inside_fraction = [&](double ri, double rj, double r) {
+    double sum = 0.0;
+    for (int k = 0; k < bands; ++k) {
+      const double t = (k + 0.5) * dt;
+      if (ri * ri + r * r - 2.0 * ri * r * std::cos(t) < rj * rj) sum += 0.5 * std::sin(t) * dt;
+    }
+    return sum;
+  };
+  const struct {
+    double ri, rj, r;
+  } cases[] = {{0.5, 0.05, 0.54}, {0.5, 0.05, 0.452}, {0.05, 0.5, 0.54}, {0.05, 0.5, 0.46}, {0.5, 0.5, 0.9}};
+  for (const auto &c : cases)
+    EXPECT_NEAR(coverage_cap(c.ri, c.rj, c.r), inside_fraction(c.ri, c.rj, c.r), 0.5 * dt)
+        << c.ri << " " << c.rj << " " << c.r;
+  const double ri = 0.5, rj = 0.05;
   EXPECT_EQ(coverage_cap(ri, rj, ri + rj), 0.0);
+  EXPECT_EQ(coverage_cap(rj, ri, 0.1), 1.0);    // a lubricant sphere inside a bulk one is covered
   EXPECT_EQ(coverage_cap(ri, rj, 0.1), 0.0);    // engulfed lubricant covers nothing
 }
