@@ -17,6 +17,10 @@
 #include "neighbor.h"
 #include "pointers.h"
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 namespace LAMMPS_NS {
 namespace granlube_detail {
 
@@ -36,6 +40,44 @@ namespace granlube_detail {
                       "miss contacts between list builds (the pair style's cutoff must cover "
                       "2 x the largest radius)",
                       style, range, 2.0 * rmax_all, skin);
+  }
+
+  // Under neighbor multi a collection pair is searched as far as its longest
+  // type pair's cutoff plus the skin. A type pair the pair style gives less
+  // reach than its spheres' contact distance plus the skin (a none pair of
+  // pair_style hybrid; frozen types in a collection of their own) is not
+  // searched: say which, once per run (the collection cutoffs exist only
+  // after Neighbor::init, so this runs at the first evaluation).
+  inline void warn_unsearched_type_pairs(LAMMPS *lmp, const char *style, bool &checked)
+  {
+    if (checked) return;
+    checked = true;
+    const Neighbor *neighbor = lmp->neighbor;
+    if (neighbor->style != Neighbor::MULTI || neighbor->interval_collection_flag ||
+        !neighbor->type2collection || !neighbor->cutcollectionsq)
+      return;
+    const int ntypes = lmp->atom->ntypes;
+    std::vector<double> rmax(ntypes + 1, 0.0), rmax_all(ntypes + 1, 0.0);
+    for (int i = 0; i < lmp->atom->nlocal; i++) {
+      const int t = lmp->atom->type[i];
+      rmax[t] = MAX(rmax[t], lmp->atom->radius[i]);
+    }
+    MPI_Allreduce(rmax.data(), rmax_all.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, lmp->world);
+    std::string missed;
+    for (int i = 1; i <= ntypes; i++)
+      for (int j = i; j <= ntypes; j++) {
+        if (!(rmax_all[i] > 0.0 && rmax_all[j] > 0.0)) continue;
+        const double reach = sqrt(neighbor->cutcollectionsq[neighbor->type2collection[i]]
+                                                           [neighbor->type2collection[j]]);
+        const double need = rmax_all[i] + rmax_all[j] + neighbor->skin;
+        if (reach * (1.0 + 1e-12) < need) missed += fmt::format(" {}-{}", i, j);
+      }
+    if (!missed.empty() && lmp->comm->me == 0)
+      lmp->error->warning(FLERR,
+                          "Compute {}: under neighbor multi the collections of type pair(s){} are "
+                          "searched less far than their contact distance plus the skin; their "
+                          "contacts are not counted (neighbor bin or a shared collection counts them)",
+                          style, missed);
   }
 
   // at init, before Neighbor::init updates its own exclude flag

@@ -27,7 +27,7 @@ namespace gc = granlube::contact;
 
 ComputeContactTypes::ComputeContactTypes(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), counts(nullptr), local_matrix(nullptr), matrix(nullptr),
-    list(nullptr)
+    list(nullptr), multi_checked(false)
 {
   if (narg > 3) error->all(FLERR, "Unknown compute {} keyword: {}", style, arg[3]);
   if (!atom->radius_flag)
@@ -64,6 +64,7 @@ void ComputeContactTypes::init()
   if (atom->ntypes != ntypes)
     error->all(FLERR, "Compute {}: number of atom types changed since it was defined", style);
   granlube_detail::warn_dropped_pairs(lmp, style);
+  multi_checked = false;
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);
 }
 
@@ -89,6 +90,7 @@ void ComputeContactTypes::tally(bool peratom)
   }
 
   granlube_detail::check_contact_range(lmp, style);
+  granlube_detail::warn_unsearched_type_pairs(lmp, style, multi_checked);
   neighbor->build_one(list);
 
   double **x = atom->x;

@@ -33,6 +33,7 @@ class ComputeContactTypes : public Compute {
   double *local_matrix;   // flat ntypes x ntypes on this rank
   double **matrix;        // global
   class NeighList *list;
+  bool multi_checked;    // warn_unsearched_type_pairs() done this run
 
   void tally(bool peratom);
 };

@@ -29,7 +29,7 @@ namespace gc = granlube::contact;
 ------------------------------------------------------------------------- */
 
 ComputeCoverageAtom::ComputeCoverageAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), area(Area::PROJECTED), coverage(nullptr), list(nullptr)
+    Compute(lmp, narg, arg), nmax(0), area(Area::PROJECTED), coverage(nullptr), list(nullptr), multi_checked(false)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute coverage/atom: group2-ID", error);
   group2 = arg[3];
@@ -84,6 +84,7 @@ void ComputeCoverageAtom::init()
   if (force->pair == nullptr)
     error->all(FLERR, "Compute coverage/atom requires a pair style to size its neighbor list");
   granlube_detail::warn_dropped_pairs(lmp, "coverage/atom");
+  multi_checked = false;
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_OCCASIONAL);
 }
 
@@ -108,6 +109,7 @@ void ComputeCoverageAtom::compute_peratom()
   // write_dump and variables evaluate without an init: group2 may be gone since
   jgroupbit = group2_bitmask();
   granlube_detail::check_contact_range(lmp, "coverage/atom");
+  granlube_detail::warn_unsearched_type_pairs(lmp, "coverage/atom", multi_checked);
   // a sphere without surface has no covered fraction (1/R^2 would be inf)
   tagint point = MAXTAGINT, point_all;
   for (int i = 0; i < atom->nlocal; i++)

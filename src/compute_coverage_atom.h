@@ -32,6 +32,7 @@ class ComputeCoverageAtom : public Compute {
   Area area;
   double *coverage;
   class NeighList *list;
+  bool multi_checked;    // warn_unsearched_type_pairs() done this run
 };
 
 }    // namespace LAMMPS_NS

@@ -563,9 +563,22 @@ pair_style hertz/sjkr dt_check no
   } cases[] = {{"comm_modify mode single vel yes\nneighbor 0.05 bin\n", 1.0},
                {"neighbor 0.05 multi\ncomm_modify mode multi vel yes\nneigh_modify collection/type 2 1,3 2\n", 1.0},
                {"neighbor 0.05 multi\ncomm_modify mode multi vel yes\nneigh_modify collection/type 3 1 2 3\n", 0.0}};
+  // a warning names the type pair that is not searched
+  const std::string tmp = granlube_test::shared_tempdir();
+  int k = 0;
   for (const auto &c : cases) {
-    Lammps lmp;
-    lmp.cmds(deck + c.neighbor + "compute ct all contact/types\nthermo_style custom step c_ct[3][3]\nrun 0\n");
-    EXPECT_EQ(lmp.global_array("ct")[2][2], c.contacts) << c.neighbor;
+    const std::string log = fmt::format("{}/log.{}", tmp, k++);
+    {
+      Lammps lmp(MPI_COMM_WORLD, log);
+      lmp.cmds(deck + c.neighbor + "compute ct all contact/types\nthermo_style custom step c_ct[3][3]\nrun 0\n");
+      EXPECT_EQ(lmp.global_array("ct")[2][2], c.contacts) << c.neighbor;
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (!granlube_test::is_rank0()) continue;
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const bool warned = text.find("WARNING: Compute contact/types: under neighbor multi the collections of "
+                                  "type pair(s) 3-3 are searched less far") != std::string::npos;
+    EXPECT_EQ(warned, c.contacts == 0.0) << c.neighbor << text.substr(text.find("WARNING") == std::string::npos ? 0 : text.find("WARNING"), 300);
   }
 }
