@@ -14,6 +14,8 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix.h"
+#include "modify.h"
 #include "neighbor.h"
 #include "pointers.h"
 
@@ -24,60 +26,96 @@
 namespace LAMMPS_NS {
 namespace granlube_detail {
 
-  // the largest spheres' contact distance plus the skin must fit the list
-  inline void check_contact_range(LAMMPS *lmp, const char *style)
+  // Largest radius per type among moving and among frozen spheres (fix
+  // freeze groups), over all ranks; index 0 unused, 0.0 where a type has none.
+  // Frozen spheres never close in on each other, so their pairs need no skin.
+  struct TypeRadii {
+    std::vector<double> moving, frozen;
+  };
+
+  inline TypeRadii type_radii(LAMMPS *lmp)
   {
-    double rmax = 0.0, rmax_all = 0.0;
-    for (int i = 0; i < lmp->atom->nlocal; i++) rmax = MAX(rmax, lmp->atom->radius[i]);
-    MPI_Allreduce(&rmax, &rmax_all, 1, MPI_DOUBLE, MPI_MAX, lmp->world);
-    const double range = lmp->neighbor->cutneighmax;
-    const double skin = lmp->neighbor->skin;
-    // relative slack: cutoff + skin and 2 R_max + skin may round apart
-    if (2.0 * rmax_all + skin > range * (1.0 + 1e-12))
-      lmp->error->all(FLERR,
-                      "Compute {}: the neighbor list reaches {:.6g}, less than the contact "
-                      "distance {:.6g} of the largest spheres plus the skin {:.6g}, and would "
-                      "miss contacts between list builds (the pair style's cutoff must cover "
-                      "2 x the largest radius)",
-                      style, range, 2.0 * rmax_all, skin);
+    int frozen_bits = 0;
+    for (const auto *fix : lmp->modify->get_fix_by_style("^freeze")) frozen_bits |= fix->groupbit;
+    const int ntypes = lmp->atom->ntypes;
+    std::vector<double> local(2 * (ntypes + 1), 0.0), all(2 * (ntypes + 1), 0.0);
+    for (int i = 0; i < lmp->atom->nlocal; i++) {
+      const int k = lmp->atom->type[i] + ((lmp->atom->mask[i] & frozen_bits) ? ntypes + 1 : 0);
+      local[k] = MAX(local[k], lmp->atom->radius[i]);
+    }
+    MPI_Allreduce(local.data(), all.data(), 2 * (ntypes + 1), MPI_DOUBLE, MPI_MAX, lmp->world);
+    return {std::vector<double>(all.begin(), all.begin() + ntypes + 1),
+            std::vector<double>(all.begin() + ntypes + 1, all.end())};
+  }
+
+  // how far a list must reach so that no contact of types i, j is missed
+  // between list builds: the contact distance, plus the skin unless both
+  // spheres are frozen; 0 where the types have no spheres
+  inline double needed_reach(const TypeRadii &r, int i, int j, double skin)
+  {
+    double need = 0.0;
+    if (r.moving[i] > 0.0 && r.moving[j] > 0.0) need = MAX(need, r.moving[i] + r.moving[j] + skin);
+    if (r.moving[i] > 0.0 && r.frozen[j] > 0.0) need = MAX(need, r.moving[i] + r.frozen[j] + skin);
+    if (r.frozen[i] > 0.0 && r.moving[j] > 0.0) need = MAX(need, r.frozen[i] + r.moving[j] + skin);
+    if (r.frozen[i] > 0.0 && r.frozen[j] > 0.0) need = MAX(need, r.frozen[i] + r.frozen[j]);
+    return need;
   }
 
   // Under neighbor multi a collection pair is searched as far as its longest
   // type pair's cutoff plus the skin. A type pair the pair style gives less
-  // reach than its spheres' contact distance plus the skin (a none pair of
-  // pair_style hybrid; frozen types in a collection of their own) is not
-  // searched: say which, once per run (the collection cutoffs exist only
-  // after Neighbor::init, so this runs at the first evaluation).
-  inline void warn_unsearched_type_pairs(LAMMPS *lmp, const char *style, bool &checked)
+  // reach than needed_reach (a none pair of pair_style hybrid; frozen types
+  // in a collection of their own) is not searched: say which, once per run
+  // (the collection cutoffs exist only after Neighbor::init, so this runs at
+  // the first evaluation).
+  inline void warn_unsearched_type_pairs(LAMMPS *lmp, const char *style, const TypeRadii &r)
   {
-    if (checked) return;
-    checked = true;
     const Neighbor *neighbor = lmp->neighbor;
+    // collection/interval sorts atoms by size, not type: not checked
     if (neighbor->style != Neighbor::MULTI || neighbor->interval_collection_flag ||
         !neighbor->type2collection || !neighbor->cutcollectionsq)
       return;
-    const int ntypes = lmp->atom->ntypes;
-    std::vector<double> rmax(ntypes + 1, 0.0), rmax_all(ntypes + 1, 0.0);
-    for (int i = 0; i < lmp->atom->nlocal; i++) {
-      const int t = lmp->atom->type[i];
-      rmax[t] = MAX(rmax[t], lmp->atom->radius[i]);
-    }
-    MPI_Allreduce(rmax.data(), rmax_all.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, lmp->world);
     std::string missed;
-    for (int i = 1; i <= ntypes; i++)
-      for (int j = i; j <= ntypes; j++) {
-        if (!(rmax_all[i] > 0.0 && rmax_all[j] > 0.0)) continue;
+    for (int i = 1; i <= lmp->atom->ntypes; i++)
+      for (int j = i; j <= lmp->atom->ntypes; j++) {
+        const double need = needed_reach(r, i, j, neighbor->skin);
+        if (need == 0.0) continue;
         const double reach = sqrt(neighbor->cutcollectionsq[neighbor->type2collection[i]]
                                                            [neighbor->type2collection[j]]);
-        const double need = rmax_all[i] + rmax_all[j] + neighbor->skin;
         if (reach * (1.0 + 1e-12) < need) missed += fmt::format(" {}-{}", i, j);
       }
     if (!missed.empty() && lmp->comm->me == 0)
       lmp->error->warning(FLERR,
                           "Compute {}: under neighbor multi the collections of type pair(s){} are "
-                          "searched less far than their contact distance plus the skin; their "
-                          "contacts are not counted (neighbor bin or a shared collection counts them)",
+                          "searched less far than their contact distance (plus the skin for "
+                          "moving spheres); their contacts are not counted (neighbor bin or a "
+                          "shared collection counts them)",
                           style, missed);
+  }
+
+  // The list must reach every contact that can form between list builds;
+  // checked at every evaluation, the multi search once per run (checked).
+  inline void check_contact_range(LAMMPS *lmp, const char *style, bool &multi_checked)
+  {
+    const TypeRadii r = type_radii(lmp);
+    const double skin = lmp->neighbor->skin;
+    double need = 0.0, rmax = 0.0;
+    for (int i = 1; i <= lmp->atom->ntypes; i++) {
+      rmax = MAX(rmax, MAX(r.moving[i], r.frozen[i]));
+      for (int j = i; j <= lmp->atom->ntypes; j++) need = MAX(need, needed_reach(r, i, j, skin));
+    }
+    const double range = lmp->neighbor->cutneighmax;
+    // relative slack: cutoff + skin and 2 R_max + skin may round apart
+    if (need > range * (1.0 + 1e-12))
+      lmp->error->all(FLERR,
+                      "Compute {}: the neighbor list reaches {:.6g}, less than the {:.6g} its "
+                      "contacts need (the contact distance, largest radius {:.6g}, plus the skin "
+                      "{:.6g} for pairs with a moving sphere), and would miss contacts between "
+                      "list builds (the pair style's cutoff must cover the contact distance)",
+                      style, range, need, rmax, skin);
+    if (!multi_checked) {
+      multi_checked = true;
+      warn_unsearched_type_pairs(lmp, style, r);
+    }
   }
 
   // at init, before Neighbor::init updates its own exclude flag

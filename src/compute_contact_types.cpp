@@ -89,8 +89,7 @@ void ComputeContactTypes::tally(bool peratom)
     array_atom = counts;
   }
 
-  granlube_detail::check_contact_range(lmp, style);
-  granlube_detail::warn_unsearched_type_pairs(lmp, style, multi_checked);
+  granlube_detail::check_contact_range(lmp, style, multi_checked);
   neighbor->build_one(list);
 
   double **x = atom->x;

@@ -289,7 +289,11 @@ def chute_logs(lmp, plugin, mpiexec, check):
                        "-var", "out", os.path.join(tmp, "run"), "-log", log, "-screen", "none"]
                 if ranks == 2:
                     cmd = [mpiexec, "-np", "2", "--oversubscribe"] + cmd
-                p = subprocess.run(cmd, cwd=CHUTE, capture_output=True, text=True, timeout=600)
+                try:
+                    p = subprocess.run(cmd, cwd=CHUTE, capture_output=True, text=True, timeout=600)
+                except subprocess.TimeoutExpired:
+                    check(False, "chute {} on {} rank(s) ends within 600 s".format(name, ranks))
+                    break
                 text = open(log).read() if os.path.exists(log) else ""
                 what = "chute {} on {} rank(s)".format(name, ranks)
                 check(p.returncode == 0 and "Total wall time" in text, "{} runs to the end (exit {}){}".format(

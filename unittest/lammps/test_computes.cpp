@@ -455,8 +455,8 @@ group all2 type 1
         name == "contact/types" ? "" : fmt::format("compute cc all reduce sum {}\n", c.output);
     EXPECT_LAMMPS_ERROR(lattice + fmt::format("compute c all {}\n{}thermo_style custom step {}\nrun 0\n",
                                               style, reduce, reduce.empty() ? "c_c" : "c_cc"),
-                        fmt::format("Compute {}: the neighbor list reaches 0.4, less than the contact "
-                                    "distance 1 of the largest spheres",
+                        fmt::format("Compute {}: the neighbor list reaches 0.4, less than the 1.3 its "
+                                    "contacts need",
                                     name));
     // 0.8 + skin 0.3 reaches past 1, but the list is reused between builds while
     // spheres close in by up to the skin: it must reach 1.3
@@ -464,8 +464,9 @@ group all2 type 1
     zero08.replace(zero08.find("pair_style zero 0.1"), 19, "pair_style zero 0.8");
     EXPECT_LAMMPS_ERROR(zero08 + fmt::format("compute c all {}\n{}thermo_style custom step {}\nrun 0\n",
                                              style, reduce, reduce.empty() ? "c_c" : "c_cc"),
-                        fmt::format("Compute {}: the neighbor list reaches 1.1, less than the contact "
-                                    "distance 1 of the largest spheres plus the skin 0.3",
+                        fmt::format("Compute {}: the neighbor list reaches 1.1, less than the 1.3 its "
+                                    "contacts need \\(the contact distance, largest radius 0.5, plus the "
+                                    "skin 0.3",
                                     name));
   }
   // a cutoff of 2 R_max is enough: every sphere of the lattice has its 6 contacts
@@ -563,6 +564,16 @@ pair_style hertz/sjkr dt_check no
   } cases[] = {{"comm_modify mode single vel yes\nneighbor 0.05 bin\n", 1.0},
                {"neighbor 0.05 multi\ncomm_modify mode multi vel yes\nneigh_modify collection/type 2 1,3 2\n", 1.0},
                {"neighbor 0.05 multi\ncomm_modify mode multi vel yes\nneigh_modify collection/type 3 1 2 3\n", 0.0}};
+  // frozen spheres larger than the moving ones: the pair style reaches R_moving
+  // + R_frozen + skin, and frozen pairs need no skin (they never close in)
+  {
+    std::string big = deck;
+    big.replace(big.find("set type 1*3 diameter 1.0"), 25, "set type 1*2 diameter 1.0\nset type 3 diameter 1.1");
+    Lammps lmp;
+    lmp.cmds(big + "comm_modify mode single vel yes\nneighbor 0.3 bin\ncompute ct all contact/types\n"
+                   "thermo_style custom step c_ct[3][3]\nrun 0\n");
+    EXPECT_EQ(lmp.global_array("ct")[2][2], 1.0);
+  }
   // a warning names the type pair that is not searched
   const std::string tmp = granlube_test::shared_tempdir();
   int k = 0;

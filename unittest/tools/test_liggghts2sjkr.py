@@ -229,18 +229,30 @@ def main(build):
         check(p.returncode == 0 and "no 'pair_style gran' line" in p.stderr and "cohesion sjkr" not in p.stderr
               and all(float(r[6]) == 0.0 for r in table_lines(os.path.join(tmp, "np.sjkr"))),
               "no pair_style, no cohesion property: converted, C = 0 ({})".format(p.stderr.strip()[-160:]))
-        # LIGGGHTS stops at youngsModulus < 5e6 in SI units unless soft_particles yes: a warning here
-        soft = SAMPLE.replace("2e9 &", "4e6 &")
-        for script, warned, what in ((soft, True, "Y = 4e6 Pa in SI"),
-                                     (soft.replace("units si", "units si\nsoft_particles yes"), False,
-                                      "Y = 4e6 Pa with soft_particles yes"),
-                                     (soft.replace("units si", "units cgs"), False, "Y = 4e6 in cgs"),
-                                     (SAMPLE.replace("2e9 &", "5e6 &"), False, "Y = 5e6 Pa in SI")):
+        # LIGGGHTS (3.6+) stops at youngsModulus < 5e6 Pa or > 1e9 Pa (cgs: 5e7, 1e10 Ba) unless
+        # soft_particles / hard_particles yes: a warning here. SAMPLE's 6.3e10 and 2e9 Pa need hard_particles.
+        hard = SAMPLE.replace("units si", "units si\nhard_particles yes")
+        soft = hard.replace("2e9 &", "4e6 &")
+        for script, soft_warned, hard_warned, what in (
+                (soft, True, False, "Y = 4e6 Pa in SI"),
+                (soft.replace("units si", "units si\nsoft_particles yes"), False, False,
+                 "Y = 4e6 Pa with soft_particles yes"),
+                (soft.replace("units si", "units cgs"), True, False, "Y = 4e6 Ba in cgs"),
+                (SAMPLE.replace("2e9 &", "5e7 &").replace("units si", "units cgs"), False, True,
+                 "Y = 6.3e10, 5e7, 1.5e8 Ba in cgs"),
+                (hard.replace("2e9 &", "5e6 &"), False, False, "Y = 5e6 Pa in SI"),
+                (SAMPLE, False, True, "Y = 6.3e10 and 2e9 Pa without hard_particles"),
+                (hard, False, False, "Y = 6.3e10 and 2e9 Pa with hard_particles yes")):
             open(path, "w").write(script)
             p = run([path, "-o", "soft.sjkr"], tmp)
-            says = "youngsModulus of type(s) 2 is below 5e6 Pa: LIGGGHTS stops" in p.stderr
-            check(p.returncode == 0 and says == warned, "{}: converted, {} ({})".format(
-                what, "warns that LIGGGHTS stops" if warned else "no LIGGGHTS-stops warning", p.stderr.strip()[-160:]))
+            says_soft = "is below" in p.stderr and "unless it says 'soft_particles yes'" in p.stderr
+            says_hard = "youngsModulus of type(s) 1, 2 is above 1e9 Pa" in p.stderr or (
+                "youngsModulus of type(s) 1 is above 1e10 Ba" in p.stderr)
+            check(p.returncode == 0 and says_soft == soft_warned and says_hard == hard_warned,
+                  "{}: converted, {} ({})".format(
+                      what, "warns: LIGGGHTS stops ({})".format(
+                          ", ".join(f for f, w in (("soft", soft_warned), ("hard", hard_warned)) if w))
+                      if soft_warned or hard_warned else "no LIGGGHTS-stops warning", p.stderr.strip()[-200:]))
         # include paths are relative to where LIGGGHTS runs (--cwd, default the script's directory)
         os.makedirs(os.path.join(tmp, "sub"), exist_ok=True)
         lines = SAMPLE.splitlines(keepends=True)
