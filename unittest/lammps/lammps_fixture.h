@@ -17,6 +17,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <regex>
@@ -187,6 +189,25 @@ inline std::string shared_tempdir()
   if (me == 0 && !mkdtemp(name)) name[0] = 0;
   MPI_Bcast(name, sizeof(name), MPI_CHAR, 0, MPI_COMM_WORLD);
   return name;
+}
+
+// Runs the commands in a fresh instance that logs to a fresh directory and
+// returns the log text on rank 0 (which writes it; "" on the other ranks).
+// Collective: every rank must call it.
+inline std::string log_of_run(const std::string &commands)
+{
+  const std::string dir = shared_tempdir();
+  const std::string name = dir + "/log.lammps";
+  {
+    Lammps lmp(MPI_COMM_WORLD, name);
+    lmp.cmds(commands);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (!is_rank0()) return "";
+  std::ifstream in(name);
+  std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::system(("rm -rf " + dir).c_str());
+  return log;
 }
 
 inline double max_abs_diff(const std::map<long, std::vector<double>> &a,

@@ -480,29 +480,19 @@ group all2 type 1
 TEST(Computes, ExcludedPairsAreWarnedAbout)
 {
   // neigh_modify exclude and include drop pairs from the computes' lists too
-  const std::string tmp = granlube_test::shared_tempdir();
   const struct {
     const char *setting, *warning;
   } cases[] = {{"neigh_modify exclude type 1 1\n", "neigh_modify exclude removes pairs"},
                {"atom_modify first grp\nneigh_modify include grp\n", "neigh_modify include leaves atoms"},
                {"", ""}};
-  int k = 0;
   for (const auto &c : cases) {
     for (const char *style : {"contact/types", "coverage/atom all"}) {
-      const std::string log = fmt::format("{}/log.{}", tmp, k++);
-      {
-        Lammps lmp(MPI_COMM_WORLD, log);
-        lmp.cmds(std::string("units lj\natom_style sphere\ncomm_modify vel yes\n") +
-                 "region box block -3 3 -3 3 -3 3\ncreate_box 2 box\ngroup grp type 1\n" + c.setting +
-                 "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 0.99 0 0\n"
-                 "set type * diameter 1.0 mass 1.0\n" + kPair +
-                 fmt::format("compute c all {}\nrun 0\n", style));
-      }
-      // rank 0 writes the log and warns
-      MPI_Barrier(MPI_COMM_WORLD);
-      if (!granlube_test::is_rank0()) continue;
-      std::ifstream in(log);
-      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const std::string text = granlube_test::log_of_run(
+          std::string("units lj\natom_style sphere\ncomm_modify vel yes\n") +
+          "region box block -3 3 -3 3 -3 3\ncreate_box 2 box\ngroup grp type 1\n" + c.setting +
+          "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 0.99 0 0\n"
+          "set type * diameter 1.0 mass 1.0\n" + kPair + fmt::format("compute c all {}\nrun 0\n", style));
+      if (!granlube_test::is_rank0()) continue;    // rank 0 writes the log and warns
       const std::string name = std::string(style).substr(0, std::string(style).find(' '));
       if (*c.warning)
         EXPECT_NE(text.find(fmt::format("WARNING: Compute {}: {}", name, c.warning)), std::string::npos)
@@ -575,19 +565,16 @@ pair_style hertz/sjkr dt_check no
     EXPECT_EQ(lmp.global_array("ct")[2][2], 1.0);
   }
   // a warning names the type pair that is not searched
-  const std::string tmp = granlube_test::shared_tempdir();
-  int k = 0;
   for (const auto &c : cases) {
-    const std::string log = fmt::format("{}/log.{}", tmp, k++);
     {
-      Lammps lmp(MPI_COMM_WORLD, log);
+      Lammps lmp;
       lmp.cmds(deck + c.neighbor + "compute ct all contact/types\nthermo_style custom step c_ct[3][3]\nrun 0\n");
       EXPECT_EQ(lmp.global_array("ct")[2][2], c.contacts) << c.neighbor;
     }
-    MPI_Barrier(MPI_COMM_WORLD);
+    const std::string text = granlube_test::log_of_run(deck + c.neighbor +
+                                                       "compute ct all contact/types\nthermo_style custom step "
+                                                       "c_ct[3][3]\nrun 0\n");
     if (!granlube_test::is_rank0()) continue;
-    std::ifstream in(log);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const bool warned = text.find("WARNING: Compute contact/types: under neighbor multi the collections of "
                                   "type pair(s) 3-3 are searched less far") != std::string::npos;
     EXPECT_EQ(warned, c.contacts == 0.0) << c.neighbor << text.substr(text.find("WARNING") == std::string::npos ? 0 : text.find("WARNING"), 300);

@@ -151,26 +151,13 @@ Probe probe(Lammps &lmp, long id_i, long id_j)
 // the log of commands run after a 2-type box of -5..5 (rank 0; "" on others)
 std::string log_of(const std::string &commands)
 {
-  const std::string dir = granlube_test::shared_tempdir();
-  const std::string name = dir + "/log.lammps";
-  {
-    Lammps lmp(MPI_COMM_WORLD, name);
-    lmp.cmds(R"(
+  return granlube_test::log_of_run(R"(
 units lj
 atom_style sphere
 comm_modify vel yes
 region box block -5 5 -5 5 -5 5
 create_box 2 box
 )" + commands);
-  }
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Barrier(MPI_COMM_WORLD);
-  if (me != 0) return "";
-  std::ifstream in(name);
-  std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::system(("rm -rf " + dir).c_str());
-  return log;
 }
 
 }    // namespace
