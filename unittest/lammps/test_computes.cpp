@@ -431,7 +431,8 @@ TEST(Computes, DeletedGroup2IsAnErrorAtTheNextRun)
 TEST(Computes, ShortNeighborCutoffIsAnError)
 {
   // pair_style zero 0.1 sizes the list far below the contact distance 1
-  const std::string lattice = R"(
+  auto lattice = [](const char *cutoff) {
+    return std::string(R"(
 units lj
 atom_style sphere
 comm_modify vel yes
@@ -440,10 +441,11 @@ region box block 0 4 0 4 0 4
 create_box 1 box
 create_atoms 1 box
 set type 1 diameter 1.0 mass 1.0
-pair_style zero 0.1
+pair_style zero )") + cutoff + R"(
 pair_coeff * *
 group all2 type 1
 )";
+  };
   const struct {
     const char *style, *output;
   } cases[] = {{"contact/types", "c_c"},
@@ -453,17 +455,15 @@ group all2 type 1
     const std::string style = c.style, name = style.substr(0, style.find(' '));
     const std::string reduce =
         name == "contact/types" ? "" : fmt::format("compute cc all reduce sum {}\n", c.output);
-    EXPECT_LAMMPS_ERROR(lattice + fmt::format("compute c all {}\n{}thermo_style custom step {}\nrun 0\n",
-                                              style, reduce, reduce.empty() ? "c_c" : "c_cc"),
+    const std::string run = fmt::format("compute c all {}\n{}thermo_style custom step {}\nrun 0\n", style,
+                                        reduce, reduce.empty() ? "c_c" : "c_cc");
+    EXPECT_LAMMPS_ERROR(lattice("0.1") + run,
                         fmt::format("Compute {}: the neighbor list reaches 0.4, less than the 1.3 its "
                                     "contacts need",
                                     name));
     // 0.8 + skin 0.3 reaches past 1, but the list is reused between builds while
     // spheres close in by up to the skin: it must reach 1.3
-    std::string zero08 = lattice;
-    zero08.replace(zero08.find("pair_style zero 0.1"), 19, "pair_style zero 0.8");
-    EXPECT_LAMMPS_ERROR(zero08 + fmt::format("compute c all {}\n{}thermo_style custom step {}\nrun 0\n",
-                                             style, reduce, reduce.empty() ? "c_c" : "c_cc"),
+    EXPECT_LAMMPS_ERROR(lattice("0.8") + run,
                         fmt::format("Compute {}: the neighbor list reaches 1.1, less than the 1.3 its "
                                     "contacts need \\(the contact distance, largest radius 0.5, plus the "
                                     "skin 0.3",
@@ -471,9 +471,7 @@ group all2 type 1
   }
   // a cutoff of 2 R_max is enough: every sphere of the lattice has its 6 contacts
   Lammps lmp;
-  std::string zero1 = lattice;
-  zero1.replace(zero1.find("pair_style zero 0.1"), 19, "pair_style zero 1.0");
-  lmp.cmds(zero1 + "compute c all contact/types\nthermo_style custom step c_c\nrun 0\n");
+  lmp.cmds(lattice("1.0") + "compute c all contact/types\nthermo_style custom step c_c\nrun 0\n");
   EXPECT_DOUBLE_EQ(lmp.global_scalar("c"), 3.0 * 64);
 }
 
