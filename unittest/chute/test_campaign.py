@@ -2,8 +2,8 @@
 """The validation campaign's helpers (doc/validation/campaign) on hand-made
 run directories: which decks a run flowed with, whether it felt amendment D's
 drag, the rain brake B of amendment D2 against the formula worked by hand,
-the sweep's completion tests (amendment B2) and the argument parsing of
-layout.py. These scripts decide which campaign runs stand and which run again."""
+the sweep's completion tests (amendment B2), the argument parsing of
+layout.py, and harvest.py (amendment G) on a finished run kept in git. These scripts decide which campaign runs stand and which run again."""
 import json
 import math
 import os
@@ -16,8 +16,11 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 CAMPAIGN = os.path.join(ROOT, "doc", "validation", "campaign")
 sys.path.insert(0, CAMPAIGN)
 sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
+import aggregate  # noqa: E402
+import harvest  # noqa: E402
 import layout  # noqa: E402
 import rain_check  # noqa: E402
+import shutil  # noqa: E402
 
 failures = []
 
@@ -132,6 +135,57 @@ def completion(tmp):
     check(p.returncode == 2, "b1_sweep --sweep sweepC4e4 with --S 5 is refused (an S = 10 sweep)")
 
 
+def harvesting(tmp):
+    """A finished run, with a restart file, a dump and a full sweep.log, harvested:
+    the copy has neither, keeps the hours, and analyses as the run does."""
+    kept = os.path.join(ROOT, "doc", "validation", "runs", "sweep", "S10_Nr0_coh1")
+    run = os.path.join(tmp, "hc", "sweep", "S10_Nr0_coh1")
+    shutil.copytree(kept, run)
+    open(os.path.join(run, "final.restart"), "w").write("binary")
+    os.makedirs(os.path.join(run, "dump"))
+    with open(os.path.join(run, "sweep.log"), "a") as f:
+        f.write("Loop time of 2.5 on 1 procs for 10 steps with 125 atoms\n\n50.0% CPU use with 1 MPI tasks\n"
+                "Step Temp\n 0 1.0\n")
+    into = os.path.join(tmp, "hc", "runs")
+    harvest.main(["--campaign", os.path.join(tmp, "hc"), "--into", into, "sweep"])
+    copy = os.path.join(into, "sweep", "S10_Nr0_coh1")
+    check(os.path.exists(os.path.join(copy, "analysis.done")) and not os.path.exists(os.path.join(copy, "final.restart"))
+          and not os.path.exists(os.path.join(copy, "dump")), "harvest: the run copied without restart files and dumps")
+    hours = aggregate.lammps_hours(run)
+    check(aggregate.lammps_hours(copy) == hours and hours[0] > 0,
+          "harvest: sweep.log's loop times kept ({:.4f} wall h, {:.4f} core h)".format(*hours))
+    with open(os.path.join(copy, "sweep.log")) as f:
+        lines = f.read().splitlines()
+    check("Step Temp" not in lines and len(lines) < 300, "harvest: sweep.log has the loop and CPU lines only")
+    want, got = aggregate.analyze(run), harvest.analyze_copy(copy)
+    check(got["Qflux_mix"] == want["Qflux_mix"] and got["steady"] == want["steady"] == "yes"
+          and got["flow_blocks"] == want["flow_blocks"], "harvest: the copy analyses as the run (Qflux_mix {:.4f})".format(
+              got["Qflux_mix"]))
+    # a copy that leaves out what the analysis reads is refused, and nothing is left behind
+    os.utime(os.path.join(run, "analysis.done"))
+    saved = harvest.FILES
+    harvest.FILES = tuple(f for f in saved if f != "global.txt")
+    try:
+        harvest.main(["--campaign", os.path.join(tmp, "hc"), "--into", into, "sweep"])
+        refused = False
+    except (RuntimeError, OSError, KeyError, ValueError, IndexError):
+        refused = True
+    harvest.FILES = saved
+    check(refused and os.path.exists(os.path.join(copy, "global.txt")) and not os.path.exists(copy + ".tmp"),
+          "harvest: a copy without global.txt is refused; the earlier copy stays")
+    # a copy that analyses one ulp apart is refused too
+    os.utime(os.path.join(run, "analysis.done"))
+    saved = harvest.analyze_copy
+    harvest.analyze_copy = lambda path: dict(saved(path), Qflux_mix=math.nextafter(want["Qflux_mix"], 0.0))
+    try:
+        harvest.main(["--campaign", os.path.join(tmp, "hc"), "--into", into, "sweep"])
+        refused = False
+    except RuntimeError as err:
+        refused = "Qflux_mix" in str(err)
+    harvest.analyze_copy = saved
+    check(refused and not os.path.exists(copy + ".tmp"), "harvest: a copy whose Qflux_mix differs by an ulp is refused")
+
+
 def parsing():
     argv = ["--S", "5", "--set", "C=2e4"]
     check(layout.scale(argv) == "5" and argv == ["--set", "C=2e4"], "layout.scale takes --S 5 out of argv")
@@ -149,6 +203,7 @@ def main():
         decks(tmp)
         brake(tmp)
         completion(tmp)
+        harvesting(tmp)
     parsing()
     print("{} failed".format(len(failures)) if failures else "all campaign helper checks passed")
     return 1 if failures else 0

@@ -5,8 +5,9 @@
 #   sh doc/validation/campaign/RESTART.sh
 set -e
 C=results/campaign
+mkdir -p $C
 t=$(date +%m%d%H%M)
-for name in RESUME_SWEEP RESUME_S5_SWEEP RESUME_SWEEP_E RESUME_SCAN_F; do
+for name in RESUME_SWEEP RESUME_SWEEP_E; do
   if pgrep -f "sh $C/$name\$" > /dev/null; then echo "RESTART: $name is running"; continue; fi
   cp doc/validation/campaign/$name.sh $C/$name
   setsid nohup sh $C/$name > $C/$name.$t.out 2>&1 < /dev/null &

@@ -3,12 +3,13 @@
 # coats (E1: C = 4e4), with the main sweep's tangential_reduce (yes), Coulomb
 # semantics (strict), seed (7241) and rules (B2, B4, D1), cohesive N_r = 20,
 # 100, 300, 600 only (E2: N_r = 0 and the dry points are the main sweep's).
-# It starts once the S = 5 sweep is complete, B2's reruns included (E5),
-# one point at a time. Rerun to resume.
+# It started once the S = 5 sweep was complete (E5); since amendment G it
+# starts once the main sweep's first runs have finished, beside its B2
+# reruns, one point at a time. Rerun to resume.
 set -e
 C=results/campaign
 E=$C/sweepC4e4
-until /usr/bin/python3 doc/validation/campaign/b1_sweep.py --all-done --S 5 > /dev/null; do sleep 600; done
+until /usr/bin/python3 doc/validation/campaign/b1_sweep.py --first-pass-done > /dev/null; do sleep 600; done
 common="--set C=4e4 --set tangential_reduce=yes --set coulomb=strict --set seed=7241
   --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
 mkdir -p $E
