@@ -193,6 +193,21 @@ def start(cmd):
                             start_new_session=True)
 
 
+def run_sweep(cmd, timeout=600):
+    """subprocess.run of a sweep.py command, output captured; one that has not
+    ended after timeout seconds (the test preset's run takes seconds) is a
+    FAIL line with what it printed, not a silent CTest timeout."""
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        out, err = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, err = proc.communicate()
+        check(False, "{} ended within {} s; its output:\n{}\n{}".format(" ".join(cmd[1:]), timeout, out[-3000:],
+                                                                         err[-1000:]))
+    return subprocess.CompletedProcess(cmd, proc.returncode, out, err)
+
+
 def wait_for(proc, cond, timeout=120):
     t0 = time.time()
     while not cond():
@@ -213,7 +228,7 @@ def main(build):
         return [sys.executable, SWEEP] + common + ["--out", out, "--Nr", "4"] + list(extra)
 
     ref = os.path.join(base, "reference")
-    p = subprocess.run(sweep(ref), capture_output=True, text=True)
+    p = run_sweep(sweep(ref))
     check(p.returncode == 0, "uninterrupted reference run")
     reference = read_csv(os.path.join(ref, "results.csv"))
     if reference is None:
@@ -264,7 +279,7 @@ def main(build):
               "no LAMMPS left ({})".format(stage, forwarded, proc.returncode, len(left)))
         if not hit:
             print(text[-2000:])
-        p = subprocess.run(sweep(out), capture_output=True, text=True)
+        p = run_sweep(sweep(out))
         ok, why = same_rows(reference, read_csv(os.path.join(out, "results.csv")))
         check(p.returncode == 0 and ok, "rerun after a kill in {} gives the uninterrupted CSV {}".format(
             stage, why))
@@ -293,7 +308,7 @@ def main(build):
             f.write(data[:len(data) // 3])
         with open(os.path.join(rundir, "flow.state.new"), "w") as f:
             f.write("variable phase string flow\nvariable ckpt string " + rundir + "/ckpt.flow.99")
-    p = subprocess.run(sweep(out), capture_output=True, text=True)
+    p = run_sweep(sweep(out))
     ok, why = same_rows(reference, read_csv(os.path.join(out, "results.csv")))
     check(hit and p.returncode == 0 and ok,
           "SIGKILL inside a checkpoint (partial restart file and state) resumes to the uninterrupted CSV " + why)
@@ -302,19 +317,19 @@ def main(build):
     out = os.path.join(base, "restarted")
     shutil.copytree(ref, out)
     os.remove(os.path.join(out, RUN, "flow.state"))
-    p = subprocess.run(sweep(out), capture_output=True, text=True)
+    p = run_sweep(sweep(out))
     ok, why = same_rows(reference, read_csv(os.path.join(out, "results.csv")))
     check(p.returncode == 0 and "analysis in" in p.stdout and ok,
           "flow.state deleted: the flow and the analysis are redone, same CSV " + why)
 
     # --- N_r written as 4 or 4.0 is the same run; a second driver in the same directory is refused
-    p = subprocess.run(sweep(ref)[:-1] + ["4.0"], capture_output=True, text=True)
+    p = run_sweep(sweep(ref)[:-1] + ["4.0"])
     check(p.returncode == 0 and "prepared in" not in p.stdout, "--Nr 4.0 reuses the run made with --Nr 4")
     out = os.path.join(base, "two-drivers")
     first = start(sweep(out))
     hit = wait_for(first, lambda: lammps_alive(out))
     stopped = freeze(out)
-    p = subprocess.run(sweep(out), capture_output=True, text=True)
+    p = run_sweep(sweep(out))
     thaw(stopped)
     first.communicate()
     check(hit and p.returncode == 1 and "another sweep.py" in p.stdout and first.returncode == 0,
@@ -340,17 +355,15 @@ def main(build):
               and not lammps_alive(out),
               "SIGINT to the {}: exit 130 ({}), the queued run not started, nothing left running".format(
                   target, proc.returncode))
-    p = subprocess.run([sys.executable, SWEEP] + common + ["--out", out, "--Nr", "4", "0"],
-                       capture_output=True, text=True)
+    p = run_sweep([sys.executable, SWEEP] + common + ["--out", out, "--Nr", "4", "0"])
     rows = read_csv(os.path.join(out, "results.csv")) or []
     check(p.returncode == 0 and len(rows) == 2, "after Ctrl-C the same command finishes both runs")
 
     # --- parameters of an existing run directory ---------------------------------------
-    p = subprocess.run(sweep(ref, "--set", "travel=30", "--set", "C=0"), capture_output=True, text=True)
+    p = run_sweep(sweep(ref, "--set", "travel=30", "--set", "C=0"))
     check(p.returncode == 2 and "travel=1.0 (this call: 30)" in p.stderr and "reference" in p.stderr,
           "changed --set for a finished run: exit 2 naming the parameter ({})".format(p.stderr.strip()[-160:]))
-    p = subprocess.run(sweep(ref, "--table", os.path.join(ROOT, "unittest", "lammps", "missing.sjkr")),
-                       capture_output=True, text=True)
+    p = run_sweep(sweep(ref, "--table", os.path.join(ROOT, "unittest", "lammps", "missing.sjkr")))
     check(p.returncode == 2, "a missing table file: exit 2")
 
     # --- arguments ---------------------------------------------------------------------
@@ -376,16 +389,15 @@ def main(build):
         (["--out", "/proc/granlube-test"], "cannot write to --out"),
     ]
     for extra, text in cases:
-        p = subprocess.run([sys.executable, SWEEP] + common + extra, capture_output=True, text=True)
+        p = run_sweep([sys.executable, SWEEP] + common + extra)
         check(p.returncode == 2 and text in p.stderr and "Traceback" not in p.stderr,
               "sweep.py {} -> exit 2, '{}' ({})".format(" ".join(extra), text, p.stderr.strip()[-120:]))
-    p = subprocess.run([sys.executable, SWEEP, "--preset", "paper", "--cost", "--Nr", "100", "300"],
-                       capture_output=True, text=True)
+    p = run_sweep([sys.executable, SWEEP, "--preset", "paper", "--cost", "--Nr", "100", "300"])
     rows = [l.split() for l in p.stdout.splitlines() if not l.startswith("#")]
     # 200 bulk x (1 + 100) + 25 base = 20,225 atoms
     check(p.returncode == 0 and len(rows) == 2 and rows[0][1] == "20225",
           "--cost with --Nr prints one row per N_r ({})".format(p.stdout.strip()[-200:] or p.stderr[-200:]))
-    p = subprocess.run([sys.executable, SWEEP, "--preset", "test", "--set", "list"], capture_output=True, text=True)
+    p = run_sweep([sys.executable, SWEEP, "--preset", "test", "--set", "list"])
     check(p.returncode == 0 and "travel" in p.stdout and "mu_band" in p.stdout, "--set list names the deck variables")
 
     print("{} passed, {} failed".format(0 if failures else 1, 1 if failures else 0))
