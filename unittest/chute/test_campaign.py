@@ -158,9 +158,18 @@ def harvesting(tmp):
         lines = f.read().splitlines()
     check("Step Temp" not in lines and len(lines) < 300, "harvest: sweep.log has the loop and CPU lines only")
     want, got = aggregate.analyze(run), harvest.analyze_copy(copy)
+    kept_files = os.listdir(copy)
     check(got["Qflux_mix"] == want["Qflux_mix"] and got["steady"] == want["steady"] == "yes"
           and got["flow_blocks"] == want["flow_blocks"], "harvest: the copy analyses as the run (Qflux_mix {:.4f})".format(
               got["Qflux_mix"]))
+    # --collect: sweep.py's table from a temporary copy, the kept runs untouched
+    pub = os.path.join(tmp, "hc", "published")
+    rc = harvest.main(["--into", into, "--collect", "sweep", "--publish", pub])
+    import csv
+    rows = list(csv.DictReader(open(pub + ".csv"))) if os.path.exists(pub + ".csv") else []
+    check(rc == 0 and len(rows) == 1 and float(rows[0]["Qflux_mix"]) == want["Qflux_mix"]
+          and sorted(os.listdir(copy)) == sorted(kept_files), "harvest --collect: the published CSV has the run's "
+          "Qflux_mix ({}), the kept copy is unchanged".format(rows[0]["Qflux_mix"] if rows else None))
     # a copy that leaves out what the analysis reads is refused, and nothing is left behind
     os.utime(os.path.join(run, "analysis.done"))
     saved = harvest.FILES

@@ -8,22 +8,29 @@ run's wall and core hours); the snapshots are saved in 64 colours. Each
 copy is analysed again and must give the run's own row, or it is removed.
 
     doc/validation/campaign/harvest.py [--campaign DIR] [--into DIR] SWEEP...
+    doc/validation/campaign/harvest.py --collect SWEEP [--into DIR] SWEEP_PY_ARGS...
 
 A run already harvested is copied again only if its analysis.done is newer.
-Collect the copies with examples/chute/sweep.py --collect --out on a
-writable copy of a runs/<sweep>/ folder.
+--collect runs examples/chute/sweep.py --collect with SWEEP_PY_ARGS (--spread,
+--publish) on a temporary copy of runs/SWEEP (for amendment E's sweep with
+the main sweep's N_r = 0 and dry runs, E2), so that the kept copies stay
+as they are: the command that makes a sweep's published table.
 """
 import argparse
 import glob
 import math
 import os
 import shutil
+import subprocess
 import sys
+import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
 sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
+sys.path.insert(0, HERE)
+from layout import SCALES, SECOND_SWEEPS, run_name  # noqa: E402
 
 FILES = ("params.json", "flow.state", "system.txt", "profile_mix.txt", "profile_bulk.txt", "profile_lube.txt",
          "global.txt", "steady.txt", "sigma_histo.txt")
@@ -77,12 +84,34 @@ def harvest_run(run, dest):
     os.rename(tmp, dest)
 
 
+def collect(into, sweep, sweep_args):
+    """sweep.py --collect on a temporary copy of the kept runs of sweep."""
+    runs = [os.path.join(into, sweep, r) for r in sorted(os.listdir(os.path.join(into, sweep)))]
+    if sweep in SECOND_SWEEPS:
+        S = SECOND_SWEEPS[sweep]["S"]
+        main_sweep = os.path.join(into, SCALES[S]["sweep"])
+        runs += [os.path.join(main_sweep, run_name(S, n, 0 if n else 1)) for n in (0,) + SCALES[S]["dry"]]
+    with tempfile.TemporaryDirectory() as tmp:
+        for run in runs:
+            if not os.path.exists(os.path.join(run, "analysis.done")):
+                print("harvest.py: {} is not kept (not finished or not harvested)".format(run))
+                return 1
+            shutil.copytree(run, os.path.join(tmp, os.path.basename(run)))
+        return subprocess.run([sys.executable, os.path.join(ROOT, "examples", "chute", "sweep.py"), "--collect",
+                               "--out", tmp] + sweep_args).returncode
+
+
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--campaign", default=os.path.join("results", "campaign"))
     p.add_argument("--into", default=os.path.join(ROOT, "doc", "validation", "runs"))
-    p.add_argument("sweeps", nargs="+", metavar="SWEEP")
-    args = p.parse_args(argv)
+    p.add_argument("--collect", metavar="SWEEP")
+    args, rest = p.parse_known_args(argv)
+    if args.collect:
+        return collect(args.into, args.collect, rest)
+    args.sweeps = rest
+    if not rest or any(a.startswith("-") for a in rest):
+        p.error("give the sweeps to harvest (folders of --campaign), and no other option")
     for sweep in args.sweeps:
         for src, name in ((os.path.join(args.campaign, sweep), sweep),
                           (os.path.join(args.campaign, "superseded", sweep + "-first"), sweep + "-first")):
