@@ -427,9 +427,14 @@ void PairHertzSJKR::read_file(const char *file, int nnames, char **names)
   }
   MPI_Bcast(values.data(), (int) values.size(), MPI_DOUBLE, 0, world);
   MPI_Bcast(found.data(), (int) found.size(), MPI_INT, 0, world);
+  // a table line defines every pair anew: those with a NULL type are unset, so
+  // that pair hybrid leaves them to the sub-style they were given to
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++)
-      if (found[i * (n + 1) + j]) set_pair(i, j, &values[(i * (n + 1) + j) * NCOEFF]);
+      if (found[i * (n + 1) + j])
+        set_pair(i, j, &values[(i * (n + 1) + j) * NCOEFF]);
+      else
+        setflag[i][j] = setflag[j][i] = 0;
 }
 
 // rank 0: parse the whole file, then resolve the mapped species pairs

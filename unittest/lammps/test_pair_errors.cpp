@@ -105,6 +105,9 @@ TEST(PairErrors, FileProblems)
   // NULL leaves the type to another pair style; here nothing sets it
   EXPECT_LAMMPS_ERROR(base + "pair_coeff * * " + pot + " bulk NULL\nrun 0\n",
                       "All pair coeffs are not set");
+  // so does a table line given again with NULL: it unsets what the first one set
+  EXPECT_LAMMPS_ERROR(base + "pair_coeff * * " + pot + " bulk lube\npair_coeff * * " + pot + " bulk NULL\nrun 0\n",
+                      "All pair coeffs are not set");
 }
 
 TEST(PairErrors, WrongAtomStyleOrGhostVelocity)

@@ -649,6 +649,19 @@ TEST(PairHertzSJKR, HybridWithTableAndNullLeavesTypesToTheOtherStyle)
   // the lubricant pairs are gran/hertz/history's: a different restitution
   const double lube = measured_restitution(kBulk, kLube, 0.2, setup);
   EXPECT_GT(std::fabs(lube - measured_restitution(kBulk, kLube, 0.2)), 0.01);
+  // a table line given again with NULL defines the style's pairs anew: 1-2
+  // and 2-2, first the table's, stay gran/hertz/history's (hybrid maps only
+  // the pairs a sub-style has set)
+  std::string again = two_type_setup();
+  again = again.substr(0, again.find("pair_style"));
+  const std::string table = granlube_test::potentials_dir() + "/paper_table2.sjkr";
+  again += "pair_style hybrid gran/hertz/history 7.1e6 NULL 50 NULL 0.5 0 hertz/sjkr dt_check no\n"
+           "pair_coeff * * hertz/sjkr " + table + " bulk lube\n"
+           "pair_coeff 2 2 gran/hertz/history\n"
+           "pair_coeff 1 2 gran/hertz/history\n"
+           "pair_coeff * * hertz/sjkr " + table + " bulk NULL\nneighbor 0.05 bin\n";
+  EXPECT_NEAR(measured_restitution(kBulk, kLube, 0.2, again), lube, 1e-12);
+  EXPECT_NEAR(measured_restitution(kBulk, kBulk, 0.2, again), plain, 1e-12);
 }
 
 TEST(PairHertzSJKR, CoulombStrictCapsTheDampedStickForce_LiggghtsDoesNot)
