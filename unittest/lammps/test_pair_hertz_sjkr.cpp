@@ -321,6 +321,44 @@ run 0
   EXPECT_NEAR(lmp.eval("c_p[5]") * vol, -0.3 * fz, 1e-10 * std::fabs(fn));
 }
 
+// compute pair/local under pair_style hybrid crashes in LAMMPS 4 Feb 2025
+// (PairHybrid::copy_svector loops without end for any sub-style with p1..pN;
+// lammps/lammps#4809); hybrid/overlay, the documented way round, gives the
+// contact's force and its p-columns as the plain style does
+TEST(PairHertzSJKR, PairLocalUnderHybridOverlayEqualsThePlainStyle)
+{
+  const std::string atoms = fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 2 single 0.3 0.4 0.2
+set atom 1 diameter 1.0 mass 1.0
+set atom 2 diameter 0.1 mass {}
+velocity all set 0 0 0
+set atom 2 vx 0.3 vy -0.2
+compute pl all pair/local force p13 p15
+compute red all reduce sum c_pl[1] c_pl[2] c_pl[3] inputs local
+thermo_style custom step c_red[1] c_red[2] c_red[3]
+fix 1 all nve/sphere
+run 0
+)",
+                                        kLubeMass);
+  std::string overlay = two_type_setup("8e4");
+  overlay.replace(overlay.find("pair_style hertz/sjkr dt_check no"), 33,
+                  "pair_style hybrid/overlay hertz/sjkr dt_check no gran/hertz/history 7.1e6 NULL 50 NULL 0.5 0");
+  for (const char *pair : {"1 1", "1 2", "2 2"})
+    overlay.replace(overlay.find(std::string("pair_coeff ") + pair), 14,
+                    std::string("pair_coeff ") + pair + (pair[2] == '2' && pair[0] == '2' ? " gran/hertz/history #" : " hertz/sjkr"));
+  auto columns = [&atoms](const std::string &setup) {
+    Lammps lmp;    // one instance at a time: each loads the plugin
+    lmp.cmds(setup + atoms);
+    return std::vector<double>{lmp.eval("c_red[1]"), lmp.eval("c_red[2]"), lmp.eval("c_red[3]")};
+  };
+  const auto plain = columns(two_type_setup("8e4"));
+  const auto hybrid = columns(overlay);
+  ASSERT_GT(std::fabs(plain[1]), 1.0);    // cohesion acts (p13)
+  ASSERT_GT(std::fabs(plain[2]), 0.1);    // the sliding velocity (p15)
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(hybrid[k], plain[k], 1e-12 * std::fabs(plain[0])) << "column " << k;
+}
+
 TEST(PairHertzSJKR, PairWriteIsAnError)
 {
   // pair_write calls single() for atoms 0 and 1 at distances of its own; the
