@@ -75,9 +75,10 @@ void ComputeContactTypes::init_list(int /*id*/, NeighList *ptr)
 
 /* ----------------------------------------------------------------------
    one pass over the half list: a contact is r < R_i + R_j. With newton off a
-   pair with a ghost partner is listed on both ranks, so it counts 1/2 in the
-   global matrix on each; per-atom counts go to owned atoms only (newton off)
-   or are summed back to owners (newton on).
+   pair with a ghost partner is listed from both atoms, whose owners may see
+   its distance an ulp apart (the images are shifted by the box length), so
+   the global matrix takes the lower ID's view, in whole; per-atom counts go
+   to owned atoms only (newton off) or are summed back to owners (newton on).
 ------------------------------------------------------------------------- */
 
 void ComputeContactTypes::tally(bool peratom)
@@ -96,6 +97,7 @@ void ComputeContactTypes::tally(bool peratom)
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int *mask = atom->mask;
+  const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
 
@@ -120,9 +122,13 @@ void ComputeContactTypes::tally(bool peratom)
 
       const int ti = type[i] - 1;
       const int tj = type[j] - 1;
-      const double weight = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-      local_matrix[ti * ntypes + tj] += weight;
-      if (ti != tj) local_matrix[tj * ntypes + ti] += weight;
+      // an atom touching its own image is listed from both ends on this rank
+      const double weight =
+          (newton_pair || j < nlocal) ? 1.0 : tag[i] < tag[j] ? 1.0 : tag[i] == tag[j] ? 0.5 : 0.0;
+      if (weight > 0.0) {
+        local_matrix[ti * ntypes + tj] += weight;
+        if (ti != tj) local_matrix[tj * ntypes + ti] += weight;
+      }
 
       if (peratom) {
         if (in_i) {

@@ -194,6 +194,37 @@ run 0
   }
 }
 
+// Two unit spheres across the periodic x boundary at a centre distance that
+// rounds to 1 on one side and to 1 - 2e-16 on the other: the image of atom 2
+// (x2 + L) gives dx = -1.0 exactly, the image of atom 1 (x1 - L) gives
+// -0.9999999999999998. With newton off the pair is listed from both atoms;
+// the contact must still count once in whole (0 or 1), not 1/2.
+TEST(Computes, ContactOneUlpFromTouchingAcrossTheBoundaryCountsInWhole)
+{
+  for (const char *newton : {"on", "off"}) {
+    Lammps lmp;
+    lmp.cmds(fmt::format(R"(
+units lj
+atom_style sphere
+atom_modify map array
+boundary p p p
+newton {}
+region box block 0 4.04 0 4.04 0 4.04 units box
+create_box 2 box
+comm_modify vel yes
+neighbor 0.05 bin
+create_atoms 1 single 3.6862543023550396 2 2 units box
+create_atoms 1 single 0.6462543023550393 2 2 units box
+set type * diameter 1.0 mass 1.0
+)",
+                         newton));
+    lmp.cmds(kPair + "compute ct all contact/types\ncompute cta all contact/types/atom\nrun 0\n");
+    const double n = lmp.global_scalar("ct");
+    EXPECT_TRUE(n == 0.0 || n == 1.0) << "newton " << newton << ": " << n << " contacts";
+    std::cerr << "newton " << newton << ": " << n << " contacts\n";
+  }
+}
+
 TEST(Computes, BadInputErrors)
 {
   const std::string box = R"(
