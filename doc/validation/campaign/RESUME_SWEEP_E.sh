@@ -4,12 +4,14 @@
 # semantics (strict), seed (7241) and rules (B2, B4, D1), cohesive N_r = 20,
 # 100, 300, 600 only (E2: N_r = 0 and the dry points are the main sweep's).
 # It started once the S = 5 sweep was complete (E5); since amendment G it
-# starts once the main sweep's first runs have finished, beside its B2
-# reruns, one point at a time. Rerun to resume.
+# starts once at most one of the main sweep's first runs is left, beside
+# that run and then B2's reruns, one point at a time. Rerun to resume.
 set -e
 C=results/campaign
 E=$C/sweepC4e4
-until /usr/bin/python3 doc/validation/campaign/b1_sweep.py --first-pass-done > /dev/null; do sleep 600; done
+# once at most one of the main sweep's first runs is left, so that no core idles
+left() { /usr/bin/python3 doc/validation/campaign/b1_sweep.py --first-pass-done | sed -n 's/.*not finished: //p' | tr ',' '\n' | grep -c . || true; }
+until [ "$(left)" -le 1 ]; do sleep 600; done
 common="--set C=4e4 --set tangential_reduce=yes --set coulomb=strict --set seed=7241
   --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
 mkdir -p $E
