@@ -156,7 +156,9 @@ def harvesting(tmp):
           "harvest: sweep.log's loop times kept ({:.4f} wall h, {:.4f} core h)".format(*hours))
     with open(os.path.join(copy, "sweep.log")) as f:
         lines = f.read().splitlines()
-    check("Step Temp" not in lines and len(lines) < 300, "harvest: sweep.log has the loop and CPU lines only")
+    check("Step Temp" not in lines and len(lines) < 300, "harvest: sweep.log has the command, loop and CPU lines only")
+    check(rain_check.decks_of(copy) == rain_check.decks_of(run) and rain_check.decks_of(copy).endswith("-rainD"),
+          "harvest: the copy's sweep.log names the decks ({})".format(rain_check.decks_of(copy)))
     want, got = aggregate.analyze(run), harvest.analyze_copy(copy)
     kept_files = os.listdir(copy)
     check(got["Qflux_mix"] == want["Qflux_mix"] and got["steady"] == want["steady"] == "yes"
@@ -195,6 +197,73 @@ def harvesting(tmp):
     check(refused and not os.path.exists(copy + ".tmp"), "harvest: a copy whose Qflux_mix differs by an ulp is refused")
 
 
+def after_a_new_machine(tmp):
+    """Amendment G4 on hand-made runs and the kept N_r = 0 run: --unfinished names
+    what the sweep's call must still run, harvest forgets a run moved aside for
+    its rerun, --restore puts kept runs back, and b1_sweep reruns a restored
+    unbalanced point from its preparation (no restart files to continue from)."""
+    campaign = os.path.join(tmp, "g4", "campaign")
+    spec = layout.SCALES["10"]
+    sweep = os.path.join(campaign, spec["sweep"])
+    first = os.path.join(campaign, "superseded", spec["sweep"] + "-first")
+    for n in (0, 20):
+        write_run(os.path.join(sweep, layout.run_name("10", n, 1)), [])
+    write_run(os.path.join(sweep, layout.run_name("10", 100, 1)), [], done=False)
+    write_run(os.path.join(sweep, layout.run_name("10", 300, 0)), [])
+    os.makedirs(os.path.join(first, layout.run_name("10", 300, 1)))
+    b1 = [sys.executable, os.path.join(CAMPAIGN, "b1_sweep.py"), "--campaign", campaign]
+    p = subprocess.run(b1 + ["--unfinished"], capture_output=True, text=True)
+    check(p.returncode == 0 and p.stdout.split() == "--Nr 100 600 --Nr-dry 100 600 --cohesion 1 0".split(),
+          "b1_sweep --unfinished: the points without a finished first run ({})".format(p.stdout.strip()))
+    for n in (100, 600):
+        write_run(os.path.join(sweep, layout.run_name("10", n, 1)), [])
+    p = subprocess.run(b1 + ["--unfinished"], capture_output=True, text=True)
+    check(p.returncode == 0 and p.stdout.split() == "--Nr-dry 100 600 --cohesion 0".split(),
+          "b1_sweep --unfinished: dry points only ({})".format(p.stdout.strip()))
+    for n in (100, 600):
+        write_run(os.path.join(sweep, layout.run_name("10", n, 0)), [])
+    p = subprocess.run(b1 + ["--unfinished"], capture_output=True, text=True)
+    check(p.returncode == 1 and not p.stdout.strip(), "b1_sweep --unfinished: exit 1 when every first run is done")
+    # harvest: a kept run whose source was moved aside (rerun not finished) is removed
+    into = os.path.join(tmp, "g4", "runs")
+    kept = os.path.join(ROOT, "doc", "validation", "runs", "sweep", "S10_Nr0_coh1")
+    stale = os.path.join(into, "sweep", layout.run_name("10", 300, 1))
+    shutil.copytree(kept, stale)
+    harvest.main(["--campaign", os.path.join(tmp, "g4", "empty"), "--into", into, "sweep"])
+    check(os.path.isdir(stale), "harvest: a kept run stays when the campaign has no trace of it")
+    moved = os.path.join(tmp, "g4", "moved")
+    os.makedirs(os.path.join(moved, "superseded", "sweep-first", layout.run_name("10", 300, 1)))
+    harvest.main(["--campaign", moved, "--into", into, "sweep"])
+    check(not os.path.exists(stale), "harvest: a kept run moved aside for its rerun is removed")
+    # --restore into a new machine's campaign: kept runs come back, unless a run of that
+    # name is there or was moved aside
+    new = os.path.join(tmp, "g4", "new")
+    shutil.copytree(kept, os.path.join(into, "sweep", "S10_Nr0_coh1"))
+    shutil.copytree(kept, os.path.join(into, "sweep", "S10_Nr300_coh1"))
+    shutil.copytree(kept, os.path.join(into, "sweep-first", "S10_Nr300_coh1"))
+    os.makedirs(os.path.join(new, "superseded", "sweep-first", "S10_Nr300_coh1"))
+    harvest.main(["--restore", "--campaign", new, "--into", into])
+    check(os.path.exists(os.path.join(new, "sweep", "S10_Nr0_coh1", "analysis.done"))
+          and not os.path.exists(os.path.join(new, "sweep", "S10_Nr300_coh1"))
+          and not os.listdir(os.path.join(new, "superseded", "sweep-first", "S10_Nr300_coh1")),
+          "harvest --restore: the kept N_r = 0 comes back; the point moved aside, and its first run, are left")
+    # b1_sweep on the restored N_r = 0, made unbalanced by hand: again from its preparation
+    new2 = os.path.join(tmp, "g4", "new2")
+    harvest.main(["--restore", "--campaign", new2, "--into", into])
+    state = os.path.join(new2, "sweep", "S10_Nr0_coh1", "steady.txt")
+    check(os.path.exists(os.path.join(new2, "sweep", "S10_Nr300_coh1", "analysis.done")) and
+          os.path.exists(os.path.join(new2, "superseded", "sweep-first", "S10_Nr300_coh1", "analysis.done")),
+          "harvest --restore on a new machine: a finished rerun and its first run both come back")
+    code = ("import sys\nsys.path[:0] = [{!r}, {!r}]\nimport aggregate\nreal = aggregate.analyze\n"
+            "aggregate.analyze = lambda r: dict(real(r), steady='unbalanced')\nimport b1_sweep\n"
+            "sys.exit(b1_sweep.main(['--dry-run', '--campaign', {!r}, '--plugin', 'P', '--lmp', 'L']))").format(
+                CAMPAIGN, os.path.join(ROOT, "examples", "chute"), new2)
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    check("S10_Nr0_coh1 has no restart files (restored from git): again from its preparation" in p.stdout
+          and "S10_Nr300_coh1" not in p.stdout and os.path.exists(state), "b1_sweep: a restored unbalanced point is rerun from its preparation, a finished rerun is left ({})".format(
+              p.stdout.strip().splitlines()[:3]))
+
+
 def parsing():
     argv = ["--S", "5", "--set", "C=2e4"]
     check(layout.scale(argv) == "5" and argv == ["--set", "C=2e4"], "layout.scale takes --S 5 out of argv")
@@ -213,6 +282,7 @@ def main():
         brake(tmp)
         completion(tmp)
         harvesting(tmp)
+        after_a_new_machine(tmp)
     parsing()
     print("{} failed".format(len(failures)) if failures else "all campaign helper checks passed")
     return 1 if failures else 0

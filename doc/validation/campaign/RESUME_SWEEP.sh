@@ -10,11 +10,12 @@ C=results/campaign
 sh doc/validation/campaign/SETUP.sh
 common="--set C=2e4 --set tangential_reduce=yes --set coulomb=strict --set seed=7241
   --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
-# once every point has its first run, the sweep call would refuse the reruns' directories
-if ! /usr/bin/python3 doc/validation/campaign/b1_sweep.py --first-pass-done; then
+# the points whose first run has not finished (N_r = 0, 20, 100, 300, 600, dry 100, 300, 600
+# at first; G4: a run restored from git is finished, and the frozen sweep.py would prepare it
+# again); once every point has its first run, the sweep call would refuse the reruns' directories
+if points=$(/usr/bin/python3 doc/validation/campaign/b1_sweep.py --unfinished); then
   nice -n 10 /usr/bin/python3 $C/chute-90f630b-prep76596ce-rainD/sweep.py --preset validation --parallel 2 --np 1 \
-    --Nr 0 20 100 300 600 --Nr-dry 100 300 600 --cohesion 1 0 --out $C/sweep \
-    --set min_blocks=40 --set max_blocks=120 $common
+    $points --out $C/sweep --set min_blocks=40 --set max_blocks=120 $common
 fi
 # amendment B2's reruns of unbalanced points, from where their production began (B4)
 /usr/bin/python3 doc/validation/campaign/b1_sweep.py $common

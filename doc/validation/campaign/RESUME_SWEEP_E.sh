@@ -15,10 +15,11 @@ until [ "$(left)" -le 1 ]; do sleep 600; done
 common="--set C=4e4 --set tangential_reduce=yes --set coulomb=strict --set seed=7241
   --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
 mkdir -p $E
-# once every point has its first run, the sweep call would refuse the reruns' directories
-if ! /usr/bin/python3 doc/validation/campaign/b1_sweep.py --first-pass-done --sweep sweepC4e4; then
+# the points whose first run has not finished (G4: not those restored from git); once every
+# point has its first run, the sweep call would refuse the reruns' directories
+if points=$(/usr/bin/python3 doc/validation/campaign/b1_sweep.py --unfinished --sweep sweepC4e4); then
   nice -n 10 /usr/bin/python3 $C/chute-90f630b-prep76596ce-rainD/sweep.py --preset validation --parallel 1 --np 1 \
-    --Nr 20 100 300 600 --cohesion 1 --out $E --set min_blocks=40 --set max_blocks=120 $common
+    $points --out $E --set min_blocks=40 --set max_blocks=120 $common
 fi
 # B2's reruns of unbalanced points, from where their production began (B4)
 /usr/bin/python3 doc/validation/campaign/b1_sweep.py --sweep sweepC4e4 $common

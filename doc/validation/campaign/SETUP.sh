@@ -1,7 +1,8 @@
 #!/bin/sh
 # The campaign's frozen decks and plugin under results/campaign/, made from
-# git (README.md of this folder says which commit each comes from); what is
-# there already is kept. Needs main's build/ (for the LAMMPS it points to).
+# git (README.md of this folder says which commit each comes from), and the
+# finished runs kept in doc/validation/runs/ (harvest.py); what is there
+# already is kept. Needs main's build/ (for the LAMMPS it points to).
 #   sh doc/validation/campaign/SETUP.sh
 set -e
 C=results/campaign
@@ -35,4 +36,6 @@ if [ ! -f $C/granlubeplugin-30a9684.so ]; then
   mv $C/granlubeplugin-30a9684.so.tmp $C/granlubeplugin-30a9684.so
   rm -rf $w
 fi
+# amendment G4: the finished runs kept in git, where this machine has none of its own
+/usr/bin/python3 doc/validation/campaign/harvest.py --restore --campaign $C
 echo "SETUP: $C has the frozen decks and granlubeplugin-30a9684.so"

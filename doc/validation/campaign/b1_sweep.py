@@ -9,12 +9,20 @@ it does; --dry-run only prints. Rerun to resume.
     doc/validation/campaign/b1_sweep.py [--dry-run] [--campaign DIR] [--sweep NAME] SWEEP_ARGS...
     doc/validation/campaign/b1_sweep.py --first-pass-done [--campaign DIR] [--S 5 | --sweep NAME]
     doc/validation/campaign/b1_sweep.py --all-done [--campaign DIR] [--S 5 | --sweep NAME]
+    doc/validation/campaign/b1_sweep.py --unfinished [--campaign DIR] [--S 5 | --sweep NAME]
 
 --first-pass-done exits 0 once every point has its first run finished (in the
 sweep or moved aside for its rerun), 1 before: then the sweep's own call must
 not run again, since it refuses a directory that a rerun's min_blocks changed.
 --all-done exits 0 once the sweep is complete: every point finished, and
 every point that was `unbalanced` rerun to its end; 1 before.
+--unfinished prints the sweep.py options that name the points whose first
+run has not finished (--Nr ... --Nr-dry ... --cohesion ...), and exits 1
+if there are none: the sweep's call runs only those, since the frozen
+sweep.py would prepare a run restored from git (harvest.py) again.
+A first run restored from git has no restart files: its rerun runs from
+its preparation, which on one rank is the same trajectory as B4's start
+from where its production began.
 
 SWEEP_ARGS are the sweep's own (RESUME_SWEEP's) sweep.py options other than
 --Nr, --Nr-dry, --cohesion, --parallel, min_blocks and max_blocks. With
@@ -42,7 +50,8 @@ def main(argv):
     dry = "--dry-run" in argv
     first_pass = "--first-pass-done" in argv
     all_done = "--all-done" in argv
-    sweep_args = [a for a in argv if a not in ("--dry-run", "--first-pass-done", "--all-done")]
+    unfinished = "--unfinished" in argv
+    sweep_args = [a for a in argv if a not in ("--dry-run", "--first-pass-done", "--all-done", "--unfinished")]
     campaign = os.path.join("results", "campaign")
     if "--campaign" in sweep_args:
         k = sweep_args.index("--campaign")
@@ -62,9 +71,17 @@ def main(argv):
     name = name or SCALES[S]["sweep"]
     sweep = os.path.join(campaign, name)
     first_dir = os.path.join(campaign, "superseded", name + "-first")
+    waiting = [p for p in points(S, spec) if not os.path.isdir(os.path.join(first_dir, p)) and
+               not os.path.exists(os.path.join(sweep, p, "analysis.done"))]
+    if unfinished:
+        nr = [p.split("_")[1][2:] for p in waiting if p.endswith("coh1")]
+        dry = [p.split("_")[1][2:] for p in waiting if p.endswith("coh0")]
+        if not waiting:
+            return 1
+        print(" ".join((["--Nr"] + nr if nr else []) + (["--Nr-dry"] + dry if dry else []) +
+                       ["--cohesion"] + (["1"] if nr else []) + (["0"] if dry else [])))
+        return 0
     if first_pass:
-        waiting = [p for p in points(S, spec) if not os.path.isdir(os.path.join(first_dir, p)) and
-                   not os.path.exists(os.path.join(sweep, p, "analysis.done"))]
         print("b1_sweep.py: " + ("every first run of {} has finished".format(sweep) if not waiting else
                                  "first runs not finished: " + ", ".join(waiting)))
         return 1 if waiting else 0
@@ -83,6 +100,8 @@ def main(argv):
     for point in points(S, spec):
         run, first = os.path.join(sweep, point), os.path.join(first_dir, point)
         if os.path.isdir(first):
+            if os.path.exists(os.path.join(run, "analysis.done")):
+                continue    # rerun finished (the frozen sweep.py would prepare a restored one again)
             start = aggregate.analyze(first)["flow_blocks"]
         else:
             if not os.path.exists(os.path.join(run, "analysis.done")):
@@ -105,10 +124,13 @@ def main(argv):
                "--cohesion", coh, "--out", sweep] + sweep_args + [
                    "--set", "min_blocks={}".format(lo), "--set", "max_blocks={}".format(lo + 40)]
         print("b1_sweep.py: {} again from block {}, min_blocks {}, max_blocks {}".format(point, start, lo, lo + 40))
+        restored = not os.path.exists(os.path.join(first if os.path.isdir(first) else run, "production.restart"))
+        if restored:
+            print("b1_sweep.py: {} has no restart files (restored from git): again from its preparation".format(point))
         if dry:
             print("  " + " ".join(cmd))
             continue
-        if not os.path.isdir(run):
+        if not os.path.isdir(run) and not restored:
             subprocess.run([sys.executable, os.path.join(HERE, "b1_continue.py"), first, run, "--lmp", lmp,
                             "--plugin", plugin, "--decks", decks], check=True)
         log_path = os.path.join(campaign, "b1_{}.log".format(name))

@@ -3,14 +3,20 @@
 tree, so that a finished point outlives the machine it ran on (amendment G):
 from results/campaign/<sweep>/ and superseded/<sweep>-first/ into
 doc/validation/runs/<sweep>/ and runs/<sweep>-first/. Restart files and dumps
-stay behind; sweep.log keeps only LAMMPS' loop-time and CPU-use lines (the
-run's wall and core hours); the snapshots are saved in 64 colours. Each
+stay behind; sweep.log keeps only the LAMMPS command lines (the decks) and
+the loop-time and CPU-use lines (the wall and core hours); the snapshots are saved in 64 colours. Each
 copy is analysed again and must give the run's own row, or it is removed.
 
     doc/validation/campaign/harvest.py [--campaign DIR] [--into DIR] SWEEP...
     doc/validation/campaign/harvest.py --collect SWEEP [--into DIR] SWEEP_PY_ARGS...
+    doc/validation/campaign/harvest.py --restore [--campaign DIR] [--into DIR]
 
 A run already harvested is copied again only if its analysis.done is newer.
+A kept run whose source has since been moved to superseded/<sweep>-first/
+for its B2 rerun (and not finished again) is removed from runs/<sweep>/: its
+copy is in runs/<sweep>-first/. --restore (SETUP.sh) puts each kept run
+back into results/campaign/ where that has no run of that name, and had
+none moved aside for a rerun before the call.
 --collect runs examples/chute/sweep.py --collect with SWEEP_PY_ARGS (--spread,
 --publish) on a temporary copy of runs/SWEEP (for amendment E's sweep with
 the main sweep's N_r = 0 and dry runs, E2), so that the kept copies stay
@@ -61,9 +67,11 @@ def harvest_run(run, dest):
         shutil.copy2(path, os.path.join(tmp, "stress"))
     with open(os.path.join(run, "sweep.log"), errors="replace") as src, \
             open(os.path.join(tmp, "sweep.log"), "w") as out:
-        out.write("# the loop-time and CPU-use lines of the run's sweep.log (harvest.py)\n")
+        out.write("# the LAMMPS command, loop-time and CPU-use lines of the run's sweep.log (harvest.py)\n")
         for line in src:
-            if aggregate.LOOP_TIME.match(line) or aggregate.CPU_USE.match(line):
+            # the command lines name the decks (rain_check.decks_of), the others give the hours
+            if aggregate.LOOP_TIME.match(line) or aggregate.CPU_USE.match(line) or (
+                    line.startswith("# ") and " -in " in line):
                 out.write(line)
     for name in SNAPSHOTS:
         if os.path.exists(os.path.join(run, name)):
@@ -101,18 +109,47 @@ def collect(into, sweep, sweep_args):
                                "--out", tmp] + sweep_args).returncode
 
 
+def restore(campaign, into):
+    """Copy the kept runs into a campaign folder that lacks them."""
+    # moved aside before this call: a rerun of that point is under way here
+    moved = set(glob.glob(os.path.join(campaign, "superseded", "*-first", "S*_Nr*_coh*")))
+    for kept in sorted(glob.glob(os.path.join(into, "*", "S*_Nr*_coh*", "analysis.done"))):
+        kept = os.path.dirname(kept)
+        sweep, name = os.path.basename(os.path.dirname(kept)), os.path.basename(kept)
+        dest = os.path.join(campaign, "superseded", sweep, name) if sweep.endswith("-first") else \
+            os.path.join(campaign, sweep, name)
+        if os.path.exists(dest) or os.path.join(campaign, "superseded", sweep + "-first", name) in moved:
+            continue
+        os.makedirs(os.path.dirname(dest), exist_ok=True)
+        shutil.copytree(kept, dest + ".tmp")
+        os.rename(dest + ".tmp", dest)
+        print("harvest.py: {} restored from {}".format(dest, os.path.relpath(kept, ROOT)))
+    return 0
+
+
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--campaign", default=os.path.join("results", "campaign"))
     p.add_argument("--into", default=os.path.join(ROOT, "doc", "validation", "runs"))
     p.add_argument("--collect", metavar="SWEEP")
+    p.add_argument("--restore", action="store_true")
     args, rest = p.parse_known_args(argv)
     if args.collect:
         return collect(args.into, args.collect, rest)
+    if args.restore:
+        if rest:
+            p.error("--restore takes --campaign and --into only")
+        return restore(args.campaign, args.into)
     args.sweeps = rest
     if not rest or any(a.startswith("-") for a in rest):
         p.error("give the sweeps to harvest (folders of --campaign), and no other option")
     for sweep in args.sweeps:
+        for dest in sorted(glob.glob(os.path.join(args.into, sweep, "S*_Nr*_coh*"))):
+            run = os.path.join(args.campaign, sweep, os.path.basename(dest))
+            moved = os.path.join(args.campaign, "superseded", sweep + "-first", os.path.basename(dest))
+            if os.path.isdir(moved) and not os.path.exists(os.path.join(run, "analysis.done")):
+                shutil.rmtree(dest)
+                print("harvest.py: {} removed: moved to {} for its rerun".format(os.path.relpath(dest, ROOT), moved))
         for src, name in ((os.path.join(args.campaign, sweep), sweep),
                           (os.path.join(args.campaign, "superseded", sweep + "-first"), sweep + "-first")):
             for done in sorted(glob.glob(os.path.join(src, "S*_Nr*_coh*", "analysis.done"))):
