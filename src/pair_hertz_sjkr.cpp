@@ -19,6 +19,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "pair_hybrid.h"
 #include "update.h"
 
 #include <cmath>
@@ -663,9 +664,14 @@ void PairHertzSJKR::check_timestep()
       if (row[0] < rep[3 * t]) std::copy(row, row + 3, &rep[3 * t]);    // lowest rank wins ties
     }
 
+  // as a hybrid sub-style: only the pairs hybrid gives to this style (setflag
+  // stays set for a pair given to another sub-style later)
+  auto *hybrid = (force->pair != this) ? dynamic_cast<PairHybrid *>(force->pair) : nullptr;
+  char plain[] = "hertz/sjkr", omp[] = "hertz/sjkr/omp";
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) {
       if (!setflag[i][j] || kn[i][j] <= 0.0) continue;
+      if (hybrid && !hybrid->check_ijtype(i, j, plain) && !hybrid->check_ijtype(i, j, omp)) continue;
       if (!std::isfinite(rep[3 * i]) || !std::isfinite(rep[3 * j])) continue;
       const double reff = gc::effective_radius(rep[3 * i + 1], rep[3 * j + 1]);
       const double meff = gc::effective_mass(rep[3 * i + 2], rep[3 * j + 2]);

@@ -571,6 +571,24 @@ run 0
   EXPECT_NE(log.find("of type pair 2 2"), std::string::npos) << log;
   EXPECT_NE(log.find("of type pair 1 2"), std::string::npos);
   EXPECT_EQ(log.find("of type pair 1 1"), std::string::npos);
+  // under hybrid the check covers the pairs hybrid gives this style: 2 2 and 1 2,
+  // set by hertz/sjkr first, then given to gran/hertz/history, are not its own
+  const std::string hybrid = log_of(R"(
+create_atoms 1 single 0 0 0
+create_atoms 2 single 2 0 0
+set type 1 diameter 1.0 mass 1.0
+set type 2 diameter 0.1 mass 4.17e-4
+pair_style hybrid hertz/sjkr dt_check 0.2 vmax 1.0 gran/hertz/history 2e6 NULL 50 NULL 0.5 0
+pair_coeff 1 1 hertz/sjkr kn 2e6 kt 2e6 e 0.7 mu 0.3
+pair_coeff 1 2 hertz/sjkr kn 2e6 kt 2e6 e 0.3 mu 0.1
+pair_coeff 2 2 hertz/sjkr kn 2e6 kt 2e6 e 0.05 mu 0.01
+pair_coeff 2 2 gran/hertz/history
+timestep 5e-4
+run 0
+)");
+  if (!granlube_test::is_rank0()) return;
+  EXPECT_EQ(hybrid.find("of type pair 2 2"), std::string::npos) << hybrid;
+  EXPECT_NE(hybrid.find("of type pair 1 2"), std::string::npos) << hybrid;
 }
 
 TEST(PairHertzSJKR, ExtractGivesTheTypePairTables)
