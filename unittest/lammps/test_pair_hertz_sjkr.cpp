@@ -565,12 +565,6 @@ pair_coeff 2 2 kn 2e6 kt 2e6 e 0.05 mu 0.01
 timestep 5e-4
 run 0
 )");
-  if (!granlube_test::is_rank0()) return;    // rank 0 writes the log
-  ASSERT_FALSE(log.empty()) << "no log";
-  // lube-lube t_H ~ 6.9e-4 and bulk-lube ~ 8e-4 exceed 5e-4/0.2; bulk-bulk ~ 9.7e-3 does not
-  EXPECT_NE(log.find("of type pair 2 2"), std::string::npos) << log;
-  EXPECT_NE(log.find("of type pair 1 2"), std::string::npos);
-  EXPECT_EQ(log.find("of type pair 1 1"), std::string::npos);
   // under hybrid the check covers the pairs hybrid gives this style: 2 2 and 1 2,
   // set by hertz/sjkr first, then given to gran/hertz/history, are not its own
   const std::string hybrid = log_of(R"(
@@ -586,7 +580,12 @@ pair_coeff 2 2 gran/hertz/history
 timestep 5e-4
 run 0
 )");
-  if (!granlube_test::is_rank0()) return;
+  if (!granlube_test::is_rank0()) return;    // rank 0 writes the log
+  ASSERT_FALSE(log.empty()) << "no log";
+  // lube-lube t_H ~ 6.9e-4 and bulk-lube ~ 8e-4 exceed 5e-4/0.2; bulk-bulk ~ 9.7e-3 does not
+  EXPECT_NE(log.find("of type pair 2 2"), std::string::npos) << log;
+  EXPECT_NE(log.find("of type pair 1 2"), std::string::npos);
+  EXPECT_EQ(log.find("of type pair 1 1"), std::string::npos);
   EXPECT_EQ(hybrid.find("of type pair 2 2"), std::string::npos) << hybrid;
   EXPECT_NE(hybrid.find("of type pair 1 2"), std::string::npos) << hybrid;
 }
