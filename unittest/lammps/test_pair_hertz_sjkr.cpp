@@ -565,8 +565,8 @@ pair_coeff 2 2 kn 2e6 kt 2e6 e 0.05 mu 0.01
 timestep 5e-4
 run 0
 )");
-  // under hybrid the check covers the pairs hybrid gives this style: 2 2 and 1 2,
-  // set by hertz/sjkr first, then given to gran/hertz/history, are not its own
+  // under hybrid the check covers the pairs hybrid gives this style: 2 2, set by
+  // hertz/sjkr first, then given to gran/hertz/history, is not its own; 1 2 is
   const std::string hybrid = log_of(R"(
 create_atoms 1 single 0 0 0
 create_atoms 2 single 2 0 0
