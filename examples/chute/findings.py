@@ -37,11 +37,14 @@ def error(r, key, spread):
 
 def compare(a, b, key, sign=1.0, spread=None):
     """('yes', z) if sign*(a - b) exceeds LIMIT combined errors, ('no', z) if both
-    are steady and it does not, ('broken', nan) if either is not steady."""
+    are steady and it does not, ('broken', nan) if either is not steady or a
+    value or error is missing."""
     if not (steady(a) and steady(b)):
         return "broken", float("nan")
-    se = math.hypot(error(a, key, spread), error(b, key, spread))
-    z = sign * (num(a, key) - num(b, key)) / se if se > 0 else float("nan")
+    # a value or error that is missing decides nothing either way
+    z = sign * step(b, a, key, spread)
+    if math.isnan(z):
+        return "broken", z
     return ("yes" if z > LIMIT else "no"), z
 
 
@@ -91,22 +94,28 @@ def pairwise(a, b, key, spread, text):
         " SE" if math.isfinite(z) else ""))
 
 
-def series_of(rows, cohesive):
+def series_of(rows, cohesive, planned=None):
     """The cohesive (or dry) series sorted by N_r; the run without lubricant
-    belongs to both (cohesion acts only between bulk and lubricant)."""
+    belongs to both (cohesion acts only between bulk and lubricant). With
+    planned = {"cohesive": [N_r...], "dry": [N_r...]}, a planned N_r without a
+    row is in the series as a run that is not steady ('missing'), so that it
+    breaks the comparisons it would be in instead of moving its neighbours."""
     picked = {}
     for r in rows:
         nr = num(r, "Nr")
         if nr == 0 or int(num(r, "cohesion")) == int(cohesive):
             if nr not in picked or int(num(r, "cohesion")) == int(cohesive):
                 picked[nr] = r
+    for nr in (planned or {}).get("cohesive" if cohesive else "dry", []):
+        if float(nr) not in picked:
+            picked[float(nr)] = dict(Nr=str(nr), cohesion=str(int(cohesive)), steady="missing")
     return [picked[k] for k in sorted(picked)]
 
 
-def judge(rows, spread=None):
+def judge(rows, spread=None, planned=None):
     """The four findings: a list of (finding, verdict, lines of evidence)."""
-    coh = series_of(rows, True)
-    dry = {num(r, "Nr"): r for r in series_of(rows, False)}
+    coh = series_of(rows, True, planned)
+    dry = {num(r, "Nr"): r for r in series_of(rows, False, planned)}
     zero = next((r for r in coh if num(r, "Nr") == 0), None)
     found = []
 
@@ -126,7 +135,9 @@ def judge(rows, spread=None):
         else:
             dil.append(pairwise(r, zero, "h", spread, "h at {} against N_r = 0".format(label(r))))
     for name, items in (("lubrication at the maximum", lub), ("dilation at the maximum", dil)):
-        if not items:
+        if not items and overall(maxima) == "undecided":
+            found.append((name, "undecided", ["the flow-rate maximum is undecided"]))
+        elif not items:
             found.append((name, "no maximum", []))
         else:
             found.append((name, overall([dict(status=s) for s, _ in items]), [t for _, t in items]))
@@ -186,6 +197,18 @@ def curvature(series, key, sign, what, spread=None):
         "{} {}: last slope against the first {} SE".format(key, what, margin_text(z))
 
 
+# amendment C3: below this margin a trend of sigma, n_pl or n_ll (block errors only)
+# would not survive a realization spread like B6b's
+C3_MARGIN = 8.0
+
+
+def _margins(text):
+    """The margins that decide a trend in an evidence line: end to end, the
+    change of slope, sigma below 1 (a step in the stated direction decides nothing)."""
+    import re
+    return re.findall(r"(?:end to end|against the first|below 1 by) ([+-]\d+\.\d+)", text)
+
+
 def combined(name, parts):
     """A finding from its parts: no if a part is no, yes if all are yes."""
     statuses = [s for s, _ in parts]
@@ -193,18 +216,19 @@ def combined(name, parts):
     return name, verdict, [t for _, t in parts]
 
 
-def trends(rows, spread=None):
+def trends(rows, spread=None, planned=None):
     """The study's other findings by amendment C (doc/validation.md): a list of
     (finding, verdict, lines of evidence). Trends use the steady runs only and
     name the others; the rms-velocity maximum uses the maximum rule."""
-    coh_all, dry_all = series_of(rows, True), series_of(rows, False)
+    coh_all, dry_all = series_of(rows, True, planned), series_of(rows, False, planned)
     coh, dry = [r for r in coh_all if steady(r)], [r for r in dry_all if steady(r)]
     left_out = lambda series: [label(r) for r in series if not steady(r)]
     found = []
 
     # the study's u of bulk, lubricant and mixture nearly coincide; here the light
     # lubricant rattles, so the bulk's and the mixture's are judged both
-    flux_max = [c["row"] for c in extrema(coh_all, "Qflux_mix", +1.0, spread) if c["status"] == "yes"]
+    flux_cands = extrema(coh_all, "Qflux_mix", +1.0, spread)
+    flux_max = [c["row"] for c in flux_cands if c["status"] == "yes"]
     parts, anywhere = [], []
     for key in ("u_mix", "u_bulk"):
         u_max = extrema(coh_all, key, +1.0, spread)
@@ -216,7 +240,10 @@ def trends(rows, spread=None):
     if flux_max:
         found.append(combined("rms velocity maximum at the flow-rate maximum", parts))
     else:
-        found.append(("rms velocity maximum at the flow-rate maximum", "no maximum", anywhere))
+        found.append(("rms velocity maximum at the flow-rate maximum",
+                      "undecided" if overall(flux_cands) == "undecided" else "no maximum",
+                      (["the flow-rate maximum is undecided"] if overall(flux_cands) == "undecided" else [])
+                      + anywhere))
 
     lubricated = [r for r in coh if num(r, "Nr") > 0]
     below_one = ("undecided", "fewer than one steady lubricated N_r")
@@ -227,14 +254,24 @@ def trends(rows, spread=None):
         below_one = ("yes" if z > LIMIT else "no" if math.isfinite(z) else "undecided",
                      "largest sigma {:.3g} at {}: below 1 by {} SE".format(num(top, "sigma"), label(top),
                                                                        margin_text(z)))
-    found.append(combined("sigma rises, levels off, stays below 1", [
-        monotonic(coh, "sigma", +1.0, spread), curvature(coh, "sigma", -1.0, "levels off", spread), below_one]))
+    def c3(finding):
+        """Amendment C3: sigma, n_pl and n_ll keep their block errors; a deciding
+        margin of theirs below about 8 would not survive a spread like B6b's."""
+        name, verdict, lines = finding
+        small = [t for t in lines if any(abs(float(w)) < C3_MARGIN for w in _margins(t))]
+        if verdict == "yes" and small:
+            lines = lines + ["(C3: a margin below {:g} block errors, within a realization spread like "
+                             "B6b's)".format(C3_MARGIN)]
+        return name, verdict, lines
+
+    found.append(c3(combined("sigma rises, levels off, stays below 1", [
+        monotonic(coh, "sigma", +1.0, spread), curvature(coh, "sigma", -1.0, "levels off", spread), below_one])))
 
     found.append(combined("n_pp falls", [monotonic(coh, "n_pp", -1.0, spread)]))
-    found.append(combined("n_pl rises and levels off", [
-        monotonic(coh, "n_pl", +1.0, spread), curvature(coh, "n_pl", -1.0, "levels off", spread)]))
-    found.append(combined("n_ll rises, faster at high N_r", [
-        monotonic(coh, "n_ll", +1.0, spread), curvature(coh, "n_ll", +1.0, "rises faster", spread)]))
+    found.append(c3(combined("n_pl rises and levels off", [
+        monotonic(coh, "n_pl", +1.0, spread), curvature(coh, "n_pl", -1.0, "levels off", spread)])))
+    found.append(c3(combined("n_ll rises, faster at high N_r", [
+        monotonic(coh, "n_ll", +1.0, spread), curvature(coh, "n_ll", +1.0, "rises faster", spread)])))
     zp = combined("Z_p rises", [monotonic(coh, "Z_p", +1.0, spread)])
     if coh and math.isfinite(num(coh[-1], "S")):
         zp[2].append("Z_p at {}: {:.3g} of 4 S^2".format(label(coh[-1]), num(coh[-1], "Z_p") / (
@@ -249,20 +286,27 @@ def trends(rows, spread=None):
     return found
 
 
-def report(rows, spread=None):
-    """judge(rows, spread) as text: a line per finding, its evidence indented."""
+def report(rows, spread=None, planned=None):
+    """judge(rows, spread) as text: a line per finding, its evidence indented.
+    planned: the sweep's N_r (series_of); a missing one is named."""
     used = ", ".join("{} {:g}".format(k, v) for k, v in sorted((spread or {}).items()) if v)
     lines = ["Findings by the sweep rules of doc/validation.md: margins in combined errors ({}), "
              "more than {:g} required\n(positive: above the other run for a maximum or lubrication, "
              "below it for a minimum):".format("block standard errors" if not used else
                                               "block standard errors and realization spreads of {} of each "
                                               "value, amendments B6b and C".format(used), LIMIT)]
-    for name, verdict, evidence in judge(rows, spread):
+    missing = ["{} N_r = {}".format(name, ", ".join("{:g}".format(num(r, "Nr")) for r in series_of(rows, c, planned)
+                                                 if r.get("steady") == "missing"))
+               for name, c in (("cohesive", True), ("dry", False))]
+    missing = [m for m in missing if not m.endswith("= ")]
+    if missing:
+        lines.append("  not run or not finished: " + "; ".join(missing))
+    for name, verdict, evidence in judge(rows, spread, planned):
         lines.append("  {}: {}".format(name, verdict))
         lines += ["      " + e for e in evidence]
     lines.append("The study's other findings by amendment C (trends over the steady runs, margins positive in "
                  "the stated direction;\na consecutive step the other way by more than {:g} fails):".format(LIMIT))
-    for name, verdict, evidence in trends(rows, spread):
+    for name, verdict, evidence in trends(rows, spread, planned):
         lines.append("  {}: {}".format(name, verdict))
         lines += ["      " + e for e in evidence]
     return "\n".join(lines)

@@ -97,7 +97,9 @@ def parse_args(argv):
                             ", ".join(findings.SPREAD_QUANTITIES)))
     p.add_argument("--collect", action="store_true",
                    help="run nothing: analyse every finished run directory under --out again with this "
-                        "aggregate.py and write the CSV, table, plots and findings (with --publish)")
+                        "aggregate.py and write the CSV, table, plots and findings (with --publish); "
+                        "--Nr and --Nr-dry then name the sweep's planned points, and one without a "
+                        "finished run breaks the comparisons it would be in")
     return p.parse_args(argv)
 
 
@@ -463,7 +465,10 @@ def write_outputs(outdir, results, shared_zero, args):
         for r in sorted(results, key=lambda r: (-r["cohesion"], r["Nr"])):
             w.writerow(r)
     md_path = os.path.join(outdir, "results.md")
-    judged = findings.report(results, args.spread)
+    planned = None
+    if getattr(args, "collect", False) and (args.Nr or args.Nr_dry):
+        planned = {"cohesive": args.Nr or [], "dry": args.Nr_dry or []}
+    judged = findings.report(results, args.spread, planned)
     with open(md_path, "w") as f:
         f.write(aggregate.table(results))
         f.write("\n```\n" + judged + "\n```\n")
@@ -501,12 +506,12 @@ def parse_spread(items):
 
 
 def collect_main(args):
-    given = [o for o, v in (("--Nr", args.Nr), ("--Nr-dry", args.Nr_dry), ("--cohesion", args.cohesion),
+    given = [o for o, v in (("--cohesion", args.cohesion),
                             ("--S", args.S), ("--set", args.set), ("--cost", args.cost), ("--movie", args.movie))
              if v]
     if given:
-        cd.die("sweep.py", "--collect runs nothing and takes --out and --publish only, not {}".format(
-            ", ".join(given)))
+        cd.die("sweep.py", "--collect runs nothing and takes --out, --publish, --spread and the planned "
+               "--Nr and --Nr-dry only, not {}".format(", ".join(given)))
     outdir = os.path.abspath(args.out or os.path.join(ROOT, "results", args.preset))
     results = collect(outdir)
     if not results:

@@ -303,10 +303,15 @@ def main(build):
               os.path.join(out, "results.md")).read(),
           "sweep.py --collect rebuilds the CSV from the run directories, findings included (exit {})".format(
               p4.returncode))
-    p5 = subprocess.run([sys.executable, SWEEP, "--collect", "--out", out, "--Nr", "4"], capture_output=True,
+    p5 = subprocess.run([sys.executable, SWEEP, "--collect", "--out", out, "--cohesion", "1"], capture_output=True,
                         text=True)
-    check(p5.returncode == 2 and "--collect runs nothing and takes --out and --publish only, not --Nr" in p5.stderr,
-          "sweep.py --collect --Nr 4: exit 2 naming the option ({})".format(p5.stderr.strip()))
+    check(p5.returncode == 2 and "--collect runs nothing and takes" in p5.stderr and "not --cohesion" in p5.stderr,
+          "sweep.py --collect --cohesion 1: exit 2 naming the option ({})".format(p5.stderr.strip()))
+    # --Nr and --Nr-dry with --collect: the planned points, a missing one named
+    p6 = subprocess.run([sys.executable, SWEEP, "--collect", "--out", out, "--Nr", "0", "4", "9"],
+                        capture_output=True, text=True)
+    check(p6.returncode == 0 and "not run or not finished: cohesive N_r = 9" in p6.stdout,
+          "sweep.py --collect --Nr 0 4 9: N_r = 9 is named missing ({})".format(p6.stderr.strip()[-200:]))
     p7 = subprocess.run([sys.executable, SWEEP, "--collect", "--out", out, "--spread", "h=-0.1"], capture_output=True,
                         text=True)
     p8 = subprocess.run([sys.executable, SWEEP, "--collect", "--out", out, "--spread", "Qflux_mix=0.25"],

@@ -114,12 +114,37 @@ def main():
     lines = findings.table([("A", base), ("B", exact), ("C", unsteady)]).splitlines()
     rows_of = {l.split(" | ")[0].lstrip("| "): [c.strip(" |") for c in l.split(" | ")[1:]] for l in lines[2:]}
     check(lines[0] == "| finding | A | B | C |" and rows_of["flow-rate maximum"] == ["yes", "no", "undecided"]
-          and rows_of["lubrication at the maximum"] == ["yes", "no maximum", "no maximum"],
+          and rows_of["lubrication at the maximum"] == ["yes", "no maximum", "undecided"],
           "table: the flux maximum yes / no (2.0 exactly) / undecided (N_r = 300 unbalanced) ({})".format(
               rows_of.get("flow-rate maximum")))
     check(rows_of["not steady (left out)"] == ["-", "-", "N_r = 0 (unbalanced), N_r = 300 (unbalanced)"]
           and len(lines) == 2 + 12,
           "table: 11 findings and the left-out runs, each named once ({})".format(rows_of.get("not steady (left out)")))
+    # an undecided maximum leaves what is judged at the maximum undecided, not "no maximum"
+    undecided = verdicts(changed(base, 3, steady="unbalanced"))
+    check(undecided["flow-rate maximum"] == "undecided" and undecided["lubrication at the maximum"] == "undecided"
+          and undecided["dilation at the maximum"] == "undecided",
+          "N_r = 300 unbalanced: maximum, lubrication and dilation undecided ({})".format(undecided))
+    rms = {n: v for n, v, _ in findings.trends(changed(base, 3, steady="unbalanced"))}
+    check(rms["rms velocity maximum at the flow-rate maximum"] == "undecided",
+          "and the rms-velocity maximum undecided ({})".format(rms["rms velocity maximum at the flow-rate maximum"]))
+    # a planned N_r that has no row breaks the comparisons it would be in:
+    # rising 5, 6, 7, 12 with N_r = 600 not finished is no maximum without the plan, undecided with it
+    planned = {"cohesive": [0, 20, 100, 300, 600], "dry": [100, 300, 600]}
+    rising = [row(0, 1, 5.0, 0.1), row(20, 1, 6.0, 0.1), row(100, 1, 7.0, 0.1), row(300, 1, 12.0, 0.2)]
+    check(verdicts(rising)["flow-rate maximum"] == "no" and
+          {n: v for n, v, _ in findings.judge(rising, None, planned)}["flow-rate maximum"] == "undecided",
+          "N_r = 600 missing: an end of the series without the plan (no), undecided with it")
+    # 9 at N_r = 100 with 300 missing: against 600 (4) it would be a maximum; with the plan, undecided
+    gap = [row(0, 1, 5.0, 0.1), row(20, 1, 6.0, 0.1), row(100, 1, 9.0, 0.2), row(600, 1, 4.0, 0.2)]
+    text = findings.report(gap, None, planned)
+    check(verdicts(gap)["flow-rate maximum"] == "yes" and "flow-rate maximum: undecided" in text and
+          "not run or not finished: cohesive N_r = 300; dry N_r = 100, 300, 600" in text,
+          "N_r = 300 missing: its neighbours are not compared across it; the report names the missing runs")
+    # a missing error decides nothing: undecided, not no
+    nan_err = [row(0, 1, 5.0, 0.1), row(100, 1, 9.0, 0.2), row(300, 1, 7.0, float("nan"))]
+    check(verdicts(nan_err)["flow-rate maximum"] == "undecided", "an error that is nan: undecided ({})".format(
+        verdicts(nan_err)["flow-rate maximum"]))
     trend_checks(check)
     return check.exit_status()
 
@@ -147,6 +172,16 @@ def trend_checks(check):
     check(v["sigma rises, levels off, stays below 1"] == "yes" and v["n_pp falls"] == "yes" and
           v["n_pl rises and levels off"] == "yes" and v["n_ll rises, faster at high N_r"] == "yes" and
           v["Z_p rises"] == "yes", "the study's coverage and contact trends: all yes ({})".format(v))
+    study_found = {n: lines for n, _, lines in findings.trends(study)}
+    check(not any("C3" in l for lines in study_found.values() for l in lines),
+          "no C3 note where every deciding margin is above 8 (steps of 3.5 decide nothing)")
+    # n_pl with errors of 60: its levels-off margin (400/20 - 300/300)/hypot(60 sqrt 2/20,
+    # 60 sqrt 2/300) = 4.5 decides yes, and is below C3's 8
+    noisy = [dict(r, n_pl_err="60") for r in study]
+    found = {n: (v, lines) for n, v, lines in findings.trends(noisy)}
+    check(found["n_pl rises and levels off"][0] == "yes" and any("C3" in l for l in found["n_pl rises and levels off"][1])
+          and not any("C3" in l for l in found["n_pp falls"][1]),
+          "C3: n_pl's levels-off margin of 4.5 is flagged, n_pp's margins are not ({})".format(found["n_pl rises and levels off"][1]))
     # sigma's first slope 0.2/20 = 0.01 +- 0.01/20, its last 0.1/300 +- hypot(0.01, 0.01)/300:
     # (0.01 - 1/3000) / hypot(5e-4, 4.714e-5) = 19.25 combined errors of leveling off
     z = -findings.slope_change(findings.series_of(study, True), "sigma")

@@ -21,5 +21,6 @@ fi
 /usr/bin/python3 doc/validation/campaign/b1_sweep.py $common
 # the verdicts of main's aggregate.py (amendment A1) and the findings of the sweep rules,
 # with the realization spreads of amendments B6b and C (doc/validation/campaign/ensemble.py)
-/usr/bin/python3 examples/chute/sweep.py --collect --out $C/sweep --spread Qflux_mix=0.185 --spread h=0.026 \
+/usr/bin/python3 examples/chute/sweep.py --collect --out $C/sweep --Nr 0 20 100 300 600 --Nr-dry 100 300 600 \
+  --spread Qflux_mix=0.185 --spread h=0.026 \
   --spread u_mix=0.106 --spread u_bulk=0.106 --spread dv_bulk=0.168 --spread n_pp=0.266 --spread Z_p=0.279

@@ -25,5 +25,6 @@ fi
 /usr/bin/python3 doc/validation/campaign/b1_sweep.py --sweep sweepC4e4 $common
 # the findings need N_r = 0 and the dry points: the main sweep's run directories (E2)
 for p in S10_Nr0_coh1 S10_Nr100_coh0 S10_Nr300_coh0 S10_Nr600_coh0; do ln -sfn ../sweep/$p $E/$p; done
-/usr/bin/python3 examples/chute/sweep.py --collect --out $E --spread Qflux_mix=0.185 --spread h=0.026 \
+/usr/bin/python3 examples/chute/sweep.py --collect --out $E --Nr 0 20 100 300 600 --Nr-dry 100 300 600 \
+  --spread Qflux_mix=0.185 --spread h=0.026 \
   --spread u_mix=0.106 --spread u_bulk=0.106 --spread dv_bulk=0.168 --spread n_pp=0.266 --spread Z_p=0.279
