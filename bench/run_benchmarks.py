@@ -14,8 +14,10 @@ the study's bidisperse chute (S = 10), as ratios measured in one invocation.
    moving particles: neighbor skins, 1 against 2 MPI ranks (two layouts, with
    and without reduce/multi) and hertz/sjkr/omp on 1 against 2 threads.
 3. Reports Matom-steps/s and the Pair and Neigh times of LAMMPS' timing
-   breakdown (median of the repeats) and their ratios to pair granular, as a
-   Markdown table (bench/results/benchmarks.md); runs bench_kernel (Google
+   breakdown (median of the repeats), and the ratios to pair granular and
+   gran/hertz/history per repeat (each against the run next to it: median and
+   range), as a Markdown table (bench/results/benchmarks.md); speed-ups on 2
+   ranks from the busiest rank's Pair time; runs bench_kernel (Google
    Benchmark) for ns per contact.
 """
 
@@ -89,7 +91,8 @@ def prepare(nr, lmp, plugin):
     return cfg
 
 
-TIMING = re.compile(r"^(Pair|Neigh|Comm|Modify)\s*\|\s*([0-9.eE+-]+)\s*\|\s*([0-9.eE+-]+)")
+# LAMMPS' breakdown: name | min | avg | max | %varavg | %total (over ranks)
+TIMING = re.compile(r"^(Pair|Neigh|Comm|Modify)\s*\|\s*([0-9.eE+-]+)\s*\|\s*([0-9.eE+-]+)\s*\|\s*([0-9.eE+-]+)")
 PERF = re.compile(r"Performance:.*?([0-9.]+) Matom-step/s")
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 
@@ -108,11 +111,13 @@ def measure(cfg, style, lmp, plugin, steps, np_=1, threads=0, **deck):
     block = out[out.rfind("Loop time of"):]
     loop = LOOP.search(block)
     perf = PERF.search(block)
-    times = {m.group(1): float(m.group(3)) for m in map(TIMING.match, block.splitlines()) if m}
+    matches = [m for m in map(TIMING.match, block.splitlines()) if m]
+    times = {m.group(1): float(m.group(3)) for m in matches}
+    slowest = {m.group(1): float(m.group(4)) for m in matches}
     builds = re.search(r"Neighbor list builds = (\d+)", block)
     ghosts = re.search(r"Nghost:\s+([0-9.]+) ave", block)
     return dict(loop=float(loop.group(1)), atoms=int(loop.group(4)),
-                matom=float(perf.group(1)), pair=times["Pair"], neigh=times["Neigh"],
+                matom=float(perf.group(1)), pair=times["Pair"], pair_max=slowest["Pair"], neigh=times["Neigh"],
                 comm=times["Comm"], builds=int(builds.group(1)), ghosts=float(ghosts.group(1)))
 
 
@@ -154,6 +159,13 @@ def median_of(runs, key):
     return statistics.median(r[key] for r in runs)
 
 
+def paired(runs, ref, key):
+    """The ratio of each repeat to the reference run of the same repeat (run next
+    to it, so a slow phase of the machine hits both): 'median (min-max)'."""
+    r = [a[key] / b[key] for a, b in zip(runs, ref)]
+    return "{:.2f} ({:.2f}-{:.2f})".format(statistics.median(r), min(r), max(r))
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--repeats", type=int, default=3, help="repeats per case, alternating (default %(default)s)")
@@ -187,7 +199,7 @@ def main(argv):
                 nr, sorted(CONFIGS)))
     os.makedirs(os.path.join(HERE, "configs"), exist_ok=True)
     os.makedirs(os.path.join(HERE, "results"), exist_ok=True)
-    lines = ["| N_r | atoms | contender | Matom-steps/s | Pair s | Neigh s | Pair / granular | Pair / gran/hertz/history |",
+    lines = ["| N_r | atoms | contender | Matom-steps/s | Pair s | Neigh s | Pair / granular, per repeat: median (range) | Pair / gran/hertz/history, per repeat |",
              "|---|---|---|---|---|---|---|---|"] if "styles" in a.sections else []
     for nr in (a.configs if "styles" in a.sections else []):
         cfg = prepare(nr, a.lmp, a.plugin)
@@ -197,13 +209,11 @@ def main(argv):
                 runs[s].append(measure(cfg, s, a.lmp, a.plugin, a.steps))
                 print("N_r {} repeat {} {:14s} pair {:.3f} s".format(nr, rep + 1, s, runs[s][-1]["pair"]),
                       flush=True)
-        ref = median_of(runs["granular"], "pair")
-        ref_hh = median_of(runs["hertz_history"], "pair")
         for s in STYLES:
-            pair = median_of(runs[s], "pair")
-            lines.append("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {:.2f} |".format(
-                nr, runs[s][0]["atoms"], s, median_of(runs[s], "matom"), pair,
-                median_of(runs[s], "neigh"), pair / ref, pair / ref_hh))
+            lines.append("| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {} | {} |".format(
+                nr, runs[s][0]["atoms"], s, median_of(runs[s], "matom"), median_of(runs[s], "pair"),
+                median_of(runs[s], "neigh"), paired(runs[s], runs["granular"], "pair"),
+                paired(runs[s], runs["hertz_history"], "pair")))
         # neighbor bin against multi for hertz/sjkr, particles moving as in production
         nb = {"multi": dict(neigh="multi"), "multi without reduce/multi": dict(neigh="multi", reduce="no"),
               "bin": dict(neigh="bin")}
@@ -252,15 +262,16 @@ def main(argv):
                 rep + 1, ratios[-1], ", ".join("{:.3f}".format(par[n][-1]["loop"]) for n, _, _ in cases)),
                 flush=True)
         # the best of the repeats too: on a shared machine the least disturbed run
-        dyn_lines += ["", "| N_r = 100, hertz/sjkr, multi, dynamic | loop s | loop speed-up | best loop s | best speed-up | Pair s | Pair speed-up | Comm s | ghosts per rank |",
+        # speed-ups per repeat against the reference run of the same repeat; Pair of the busiest rank
+        dyn_lines += ["", "| N_r = 100, hertz/sjkr, multi, dynamic | loop s | loop speed-up, per repeat: median (range) | best loop s | best speed-up | Pair s, busiest rank | Pair speed-up, per repeat | Comm s | ghosts per rank |",
                       "|---|---|---|---|---|---|---|---|---|"]
         for name, _, ref in cases:
             base = par[ref]
-            t, p = median_of(par[name], "loop"), median_of(par[name], "pair")
             best = min(r["loop"] for r in par[name])
-            dyn_lines.append("| {} | {:.3f} | {:.2f} | {:.3f} | {:.2f} | {:.3f} | {:.2f} | {:.3f} | {:.0f} |".format(
-                name, t, median_of(base, "loop") / t, best, min(r["loop"] for r in base) / best, p,
-                median_of(base, "pair") / p, median_of(par[name], "comm"), median_of(par[name], "ghosts")))
+            dyn_lines.append("| {} | {:.3f} | {} | {:.3f} | {:.2f} | {:.3f} | {} | {:.3f} | {:.0f} |".format(
+                name, median_of(par[name], "loop"), paired(base, par[name], "loop"), best,
+                min(r["loop"] for r in base) / best, median_of(par[name], "pair_max"),
+                paired(base, par[name], "pair_max"), median_of(par[name], "comm"), median_of(par[name], "ghosts")))
         # each repeat on its own: the speed-ups against how unequal the CPUs were
         dyn_lines += ["", "| repeat | CPU speed ratio (slower / faster) | 1 rank loop s | columns speed-up | slabs speed-up | 2 threads speed-up |",
                       "|---|---|---|---|---|---|"]
