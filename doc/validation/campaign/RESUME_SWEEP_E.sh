@@ -10,7 +10,12 @@ set -e
 C=results/campaign
 E=$C/sweepC4e4
 # once at most one of the main sweep's first runs is left, so that no core idles
-left() { /usr/bin/python3 doc/validation/campaign/b1_sweep.py --first-pass-done | sed -n 's/.*not finished: //p' | tr ',' '\n' | grep -c . || true; }
+# (how many are left; 99 if b1_sweep.py fails, so that a failure waits)
+left() {
+  if out=$(/usr/bin/python3 doc/validation/campaign/b1_sweep.py --first-pass-done); then echo 0
+  elif [ $? -eq 1 ]; then echo "$out" | sed -n 's/.*not finished: //p' | tr ',' '\n' | grep -c .
+  else echo 99; fi
+}
 until [ "$(left)" -le 1 ]; do sleep 600; done
 common="--set C=4e4 --set tangential_reduce=yes --set coulomb=strict --set seed=7241
   --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
