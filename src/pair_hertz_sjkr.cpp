@@ -773,7 +773,7 @@ void PairHertzSJKR::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
     if (setflag[i][i])
-      fmt::print(fp, "{} kn {:.16g} kt {:.16g} e {:.16g} mu {:.16g} cohesion {:.16g}\n", i,
+      fmt::print(fp, "{} kn {:.17g} kt {:.17g} e {:.17g} mu {:.17g} cohesion {:.17g}\n", i,
                  kn[i][i], kt[i][i], restitution[i][i], mu[i][i], cohesion[i][i]);
 }
 
@@ -782,7 +782,7 @@ void PairHertzSJKR::write_data_all(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j])
-        fmt::print(fp, "{} {} kn {:.16g} kt {:.16g} e {:.16g} mu {:.16g} cohesion {:.16g}\n", i,
+        fmt::print(fp, "{} {} kn {:.17g} kt {:.17g} e {:.17g} mu {:.17g} cohesion {:.17g}\n", i,
                    j, kn[i][j], kt[i][j], restitution[i][j], mu[i][j], cohesion[i][j]);
 }
 

@@ -272,6 +272,14 @@ TEST(ContactMath, TangentialReduceUsesNetNormalForce)
   hertz_sjkr_contact(c, in, h2, 1e-5, false, true, true, reduced);
   EXPECT_NEAR(std::fabs(plain.ft[1]), 0.1 * std::fabs(plain.fn_ref), 1e-12);
   EXPECT_NEAR(std::fabs(reduced.ft[1]), 0.1 * std::fabs(plain.fn_ref - plain.f_coh), 1e-12);
+  // here cohesion outweighs the Hertz force (net normal force attractive): the
+  // limit is mu |F_net|, and friction still pulls back against the stretched
+  // spring (+y), its displacement kept on the +y side
+  ASSERT_LT(plain.fn_ref - plain.f_coh, 0.0);
+  EXPECT_LT(plain.ft[1], 0.0);
+  EXPECT_LT(reduced.ft[1], 0.0);
+  EXPECT_GT(h1[1], 0.0);
+  EXPECT_GT(h2[1], 0.0);
 }
 
 TEST(ContactMath, SwappingPartnersNegatesForcesExactly)

@@ -27,7 +27,17 @@ pair_coeff 1 1 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.3
 pair_coeff 1 2 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.1 cohesion 8e4
 pair_coeff 2 2 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.01
 )";
+// the same with a setting other than its default, which a restart file must keep
+const std::string kElasticPairReduce = R"(
+pair_style hertz/sjkr dt_check no tangential_reduce yes
+pair_coeff 1 1 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.3
+pair_coeff 1 2 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.1 cohesion 8e4
+pair_coeff 2 2 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.01
+)";
 
+// processors * 1 1: on 2 ranks the cut at x = 2.02 runs between bulk spheres,
+// so bulk-bulk contacts and their history cross ranks (LAMMPS' own grid cuts
+// in z, above every bulk centre)
 std::string mixture(const std::string &newton, const std::string &pair = table_pair())
 {
   std::string s = fmt::format(R"(
@@ -37,6 +47,7 @@ atom_modify map array
 boundary p p f
 newton {}
 comm_modify vel yes
+processors * 1 1
 region box block 0 4.04 0 4.04 -0.5 4 units box
 create_box 2 box
 )",
@@ -171,7 +182,8 @@ TEST(PairConsistency, RestartSplitEqualsContinuousRun)
 // current contact history, on 1 and 2 ranks (mpi.two_ranks): the restart
 // command at the end of a step, write_restart from run every (atoms migrated
 // after post_run()) and write_restart between runs. e = 1 as above, so that a
-// run continued from any of them equals the continuous run to round-off.
+// run continued from any of them equals the continuous run to round-off; with
+// tangential_reduce yes, which the restarted runs take from the file.
 TEST(PairConsistency, RestartsWrittenDuringRunsCarryTheHistory)
 {
   const std::string dir = granlube_test::shared_tempdir();
@@ -179,14 +191,14 @@ TEST(PairConsistency, RestartsWrittenDuringRunsCarryTheHistory)
   std::map<long, std::vector<double>> plain, every, periodic, between;
   {
     Lammps lmp;
-    lmp.cmds(mixture("on", kElasticPair));
+    lmp.cmds(mixture("on", kElasticPairReduce));
     lmp.cmd(fmt::format("run {} every {} \"print hi\"", 2 * kSteps, kSteps / 3));
     plain = positions(lmp);
   }
   {
     // writing must not disturb the run, and the file must hold the current history
     Lammps lmp;
-    lmp.cmds(mixture("on", kElasticPair));
+    lmp.cmds(mixture("on", kElasticPairReduce));
     lmp.cmd("restart " + std::to_string(kSteps) + " " + dir + "/periodic.*.restart");
     lmp.cmd(fmt::format("run {} every {} \"write_restart {}/every.*.restart\"", kSteps, kSteps / 3,
                         dir));

@@ -590,6 +590,43 @@ run 0
   EXPECT_NE(hybrid.find("of type pair 1 2"), std::string::npos) << hybrid;
 }
 
+// dt_check FRACTION and vmax V are the ones used, and kept in a restart file:
+// bulk-bulk t_H ~ 9.7e-3 at vmax 1, so dt 5e-4 exceeds 0.04 t_H (3.9e-4) but not
+// 0.2 t_H; t_H ~ v^(-1/5), so at vmax 1e4 it is 9.7e-3 x 10^(-0.8) = 1.5e-3 and
+// 5e-4 exceeds 0.2 t_H (3.1e-4)
+TEST(PairHertzSJKR, TimestepCheckUsesItsFractionAndVmax)
+{
+  const std::string atoms = R"(
+create_atoms 1 single 0 0 0
+create_atoms 2 single 2 0 0
+set type 1 diameter 1.0 mass 1.0
+set type 2 diameter 0.1 mass 4.17e-4
+)";
+  const std::string coeffs = R"(
+pair_coeff 1 1 kn 2e6 kt 2e6 e 0.7 mu 0.3
+pair_coeff 1 2 kn 2e6 kt 2e6 e 0.3 mu 0.1
+pair_coeff 2 2 kn 2e6 kt 2e6 e 0.05 mu 0.01
+timestep 5e-4
+)";
+  const std::string dir = granlube_test::shared_tempdir();
+  const std::string tight = log_of(atoms + "pair_style hertz/sjkr dt_check 0.04\n" + coeffs + "run 0\n" +
+                                   "write_restart " + dir + "/tight.restart\n");
+  const std::string fast = log_of(atoms + "pair_style hertz/sjkr vmax 1e4\n" + coeffs + "run 0\n");
+  const std::string off = log_of(atoms + "pair_style hertz/sjkr dt_check no\n" + coeffs + "run 0\n");
+  const std::string plain = log_of(atoms + "pair_style hertz/sjkr\n" + coeffs + "run 0\n");
+  const std::string restored = granlube_test::log_of_run("atom_modify map array\nread_restart " + dir +
+                                                         "/tight.restart\ncomm_modify vel yes\nrun 0\n");
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (!granlube_test::is_rank0()) return;
+  std::system(("rm -rf " + dir).c_str());
+  const std::string bulk = "of type pair 1 1";
+  EXPECT_EQ(plain.find(bulk), std::string::npos) << plain;
+  EXPECT_NE(tight.find(bulk), std::string::npos) << "dt_check 0.04";
+  EXPECT_NE(fast.find(bulk), std::string::npos) << "vmax 1e4";
+  EXPECT_EQ(off.find("exceeds"), std::string::npos) << "dt_check no";
+  EXPECT_NE(restored.find(bulk), std::string::npos) << "dt_check 0.04 from the restart file\n" << restored;
+}
+
 TEST(PairHertzSJKR, ExtractGivesTheTypePairTables)
 {
   Lammps lmp;
@@ -610,6 +647,51 @@ TEST(PairHertzSJKR, ExtractGivesTheTypePairTables)
   auto **kn = (double **) pair->extract("kn", dim);
   EXPECT_EQ(kn[1][2], kKn);
   EXPECT_EQ(pair->extract("no_such_table", dim), nullptr);
+}
+
+// write_data writes every coefficient to 17 digits, so read_data gives the same
+// tables bit for bit (pair ij); the default (pair ii) writes the I,I pairs only
+TEST(PairHertzSJKR, WriteDataKeepsEveryCoefficientExactly)
+{
+  const std::string dir = granlube_test::shared_tempdir();
+  const std::string atoms = "create_atoms 1 single 0 0 0\ncreate_atoms 2 single 2 0 0\n"
+                            "set type 1 diameter 1.0 mass 1.0\nset type 2 diameter 0.1 mass 4.17e-4\n";
+  const char *names[] = {"kn", "kt", "e", "mu", "cohesion"};
+  std::vector<double> want;
+  {
+    Lammps lmp;
+    lmp.cmds(two_type_setup() + atoms + R"(
+pair_coeff 1 1 kn 7123456.789012345 kt 9130000.1 e 0.7000000000000001 mu 0.30000000000000004 cohesion 0
+pair_coeff 1 2 kn 2e6 kt 2.5e6 e 0.29999999999999999 mu 0.1 cohesion 80000.00000000001
+)");
+    lmp.cmd("write_data " + dir + "/ij.data pair ij");
+    lmp.cmd("write_data " + dir + "/ii.data");
+    int dim;
+    for (const char *name : names) {
+      auto **t = (double **) lmp.get()->force->pair->extract(name, dim);
+      for (int i = 1; i <= 2; ++i)
+        for (int j = 1; j <= 2; ++j) want.push_back(t[i][j]);
+    }
+  }
+  const std::string style = "units lj\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+                            "pair_style hertz/sjkr dt_check no\n";
+  {
+    Lammps lmp;
+    lmp.cmds(style + "read_data " + dir + "/ij.data\n");
+    std::vector<double> got;
+    int dim;
+    for (const char *name : names) {
+      auto **t = (double **) lmp.get()->force->pair->extract(name, dim);
+      for (int i = 1; i <= 2; ++i)
+        for (int j = 1; j <= 2; ++j) got.push_back(t[i][j]);
+    }
+    ASSERT_EQ(got.size(), want.size());
+    for (size_t k = 0; k < got.size(); ++k) EXPECT_EQ(got[k], want[k]) << names[k / 4] << " entry " << k % 4;
+  }
+  EXPECT_LAMMPS_ERROR(style + "read_data " + dir + "/ii.data\nrun 0\n",
+                      "coefficients for type pair 1 2 are not set");
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (granlube_test::is_rank0()) std::system(("rm -rf " + dir).c_str());
 }
 
 TEST(PairHertzSJKR, RigidBodyPartnerUsesTheBodyMass)
