@@ -110,6 +110,24 @@ TEST(PairErrors, FileProblems)
                       "All pair coeffs are not set");
 }
 
+TEST(PairErrors, OneFixFreezeAndOneFixRigidAndTheTableUnits)
+{
+  const std::string base = kBox + "pair_style hertz/sjkr\npair_coeff * * " + kGood + "\n";
+  EXPECT_LAMMPS_ERROR(base + "group a id 1\ngroup b id 2\nfix f1 a freeze\nfix f2 b freeze\nrun 0\n",
+                      "Pair style hertz/sjkr allows only one fix freeze");
+  if (LAMMPS_NS::LAMMPS::is_installed_pkg("RIGID"))
+    EXPECT_LAMMPS_ERROR(base + "create_atoms 1 single 0 1.5 0\ncreate_atoms 1 single 1 1.5 0\n"
+                               "group a id 1 3\ngroup b id 2 4\nfix r1 a rigid single\nfix r2 b rigid single\n"
+                               "run 0\n",
+                        "Pair style hertz/sjkr allows only one fix rigid");
+  // the table file declares lj units (its DATE/UNITS line); a metal run is refused, naming the file
+  const std::string pot = granlube_test::potentials_dir() + "/paper_table2.sjkr";
+  std::string metal = kBox;
+  metal.replace(metal.find("units lj"), 8, "units metal");
+  EXPECT_LAMMPS_ERROR(metal + "pair_style hertz/sjkr\npair_coeff * * " + pot + " bulk lube\n",
+                      "paper_table2.sjkr is for lj units but metal units are in use");
+}
+
 TEST(PairErrors, WrongAtomStyleOrGhostVelocity)
 {
   EXPECT_LAMMPS_ERROR(R"(
