@@ -121,7 +121,7 @@ TEST(ContactMath, UnlikeMaterialsCombineAsLiggghts)
   //   kn = 4/3 Y*, kt = 8 G*
   // glass (Y 6.3e7, nu 0.25) against rubber-like (Y 1.1e7, nu 0.4), by hand:
   //   1/Y* = 0.9375/6.3e7 + 0.84/1.1e7 = 9.124459e-8  ->  kn = 1.4612739e7
-  //   1/G* = 4.375/6.3e7 + 4.48/1.1e7  = 4.767100e-7  ->  kt = 1.6781439e7
+  //   1/G* = 4.375/6.3e7 + 4.48/1.1e7  = 4.767172e-7  ->  kt = 1.6781439e7
   EXPECT_NEAR(kn_from_materials(6.3e7, 0.25, 1.1e7, 0.4), 1.4612739e7, 1.0);
   EXPECT_NEAR(kt_from_materials(6.3e7, 0.25, 1.1e7, 0.4), 1.6781439e7, 1.0);
   // symmetric in the two materials
