@@ -25,6 +25,48 @@ def ke_per_atom_at_step10(lines):
     return float(at10[0][3]) if at10 else float("inf")
 
 
+def recount_contacts(rundir, lmp, plugin, env):
+    """Block means of the bulk-bulk, bulk-lubricant, lubricant-lubricant and all
+    contacts, counted from dump/prod.*.txt with the types and radii of
+    production.restart (the dumps carry neither), block by block as in.analysis
+    takes them (snapshot 0 left out)."""
+    import numpy as np
+    p = subprocess.run([lmp, "-log", "none", "-echo", "none"], input="plugin load {}\nread_restart {}\n"
+                       "write_dump all custom {} id type radius\n".format(
+                           plugin, os.path.join(rundir, "production.restart"), os.path.join(rundir, "types.txt")),
+                       capture_output=True, text=True, env=env)
+    if p.returncode != 0:
+        print(p.stdout[-2000:])
+        return []
+    def atoms(path):
+        lines = open(path).read().splitlines()
+        box = np.array([[float(w) for w in l.split()[:2]] for l in lines[5:8]])
+        rows = np.array([[float(w) for w in l.split()] for l in lines[9:]])
+        return box, rows[np.argsort(rows[:, 0])]
+    _, tr = atoms(os.path.join(rundir, "types.txt"))
+    types, radius = tr[:, 1].astype(int), tr[:, 2]
+    state = {l.split()[1]: l.split()[3] for l in open(os.path.join(rundir, "flow.state")) if l.startswith("variable")}
+    every = int(float(state["snapevery"]))
+    ends = [int(l.split()[0]) for l in open(os.path.join(rundir, "global.txt")) if not l.startswith("#")]
+    out, first = [], 1
+    for end in ends:
+        tally = {"pp": 0, "pl": 0, "ll": 0, "all": 0}
+        snaps = range(first, end // every + 1)
+        for k in snaps:
+            box, xs = atoms(os.path.join(rundir, "dump", "prod.{}.txt".format(k * every)))
+            length = box[:, 1] - box[:, 0]
+            d = xs[:, None, 1:4] - xs[None, :, 1:4]
+            d -= length * np.round(d / length)
+            touching = np.triu((d ** 2).sum(axis=2) < (radius[:, None] + radius[None, :]) ** 2, 1)
+            i, j = np.nonzero(touching)
+            tally["all"] += len(i)
+            for name, (a, b) in (("pp", (1, 1)), ("pl", (1, 2)), ("ll", (2, 2))):
+                tally[name] += int(np.sum(((types[i] == a) & (types[j] == b)) | ((types[i] == b) & (types[j] == a))))
+        out.append({k: v / len(snaps) for k, v in tally.items()})
+        first = end // every + 1
+    return out
+
+
 def main(build):
     failures = []
 
@@ -188,6 +230,15 @@ def main(build):
     check(math.isclose(r["sumZ"], 2.0 * r["contacts"], rel_tol=1e-9),
           "sum of Z over atoms = 2 x contacts ({} vs {})".format(r["sumZ"], 2.0 * r["contacts"]))
     check(0.0 <= r["sigma"] <= 1.5, "coverage in range ({:.4f})".format(r["sigma"]))
+    # the contact numbers of global.txt counted again here, from the production dumps:
+    # r < R_i + R_j over minimum images, per snapshot, averaged over each block
+    counts = recount_contacts(os.path.join(out, r["run"]), lmp, plugin, env)
+    given = [l.split() for l in open(os.path.join(out, r["run"], "global.txt")) if not l.startswith("#")]
+    check(len(counts) == len(given) and len(given) == 3 and all(
+        all(abs(float(g[k]) - c[name]) < 1e-12 for k, name in ((3, "pp"), (4, "pl"), (5, "ll"), (9, "all")))
+        for g, c in zip(given, counts)) and any(c["pl"] > 0 for c in counts),
+          "n_pp, n_pl, n_ll and contacts of every block equal a count by hand from the dumps ({} / {})".format(
+              [(g[3], g[4], g[5], g[9]) for g in given], [(c["pp"], c["pl"], c["ll"], c["all"]) for c in counts]))
     # amendment A1 of doc/validation.md: a window verdict "yes" stands only if the
     # production shows neither a bulk-flux trend nor mu_cell != tan 24 deg at more
     # than 3 standard errors
