@@ -255,6 +255,13 @@ create_box 2 box
                       "Compute coverage/atom requires a 3d system \\(dimension 2\\)");
   EXPECT_LAMMPS_ERROR(atomic + "compute c all coverage/atom all\n", "requires atom style sphere");
   EXPECT_LAMMPS_ERROR(atomic + "compute c all contact/types\n", "requires atom style sphere");
+  // no pair style: nothing sizes the computes' neighbor lists
+  const std::string bare = box + "comm_modify vel yes\ncreate_atoms 1 single 0 0 0\n";
+  EXPECT_LAMMPS_ERROR(bare + "compute c all coverage/atom lube\nrun 0\n",
+                      "Compute coverage/atom requires a pair style to size its neighbor list");
+  for (const char *style : {"contact/types", "contact/types/atom"})
+    EXPECT_LAMMPS_ERROR(bare + fmt::format("compute c all {}\nrun 0\n", style),
+                        fmt::format("Compute {} requires a pair style to size its neighbor list", style));
 }
 
 TEST(Computes, RerunReproducesRunValues)

@@ -359,19 +359,22 @@ pair_coeff 2 2 hertz/sjkr 1 kn 7.1e6 kt 9.13e6 e 1.0 mu 0.01
 TEST(PairConsistency, OpenMPStyleEqualsSerialStyle)
 {
   if (!LAMMPS_NS::LAMMPS::is_installed_pkg("OPENMP")) GTEST_SKIP() << "LAMMPS without OPENMP";
-  std::map<long, std::vector<double>> x[2];
   const std::string omp_pair = "pair_style hertz/sjkr/omp dt_check no\npair_coeff * * " +
       granlube_test::potentials_dir() + "/paper_table2.sjkr bulk lube\n";
-  for (int k = 0; k < 2; ++k) {
-    Lammps lmp;
-    if (k == 1 && lmp.get()->force->pair_map->count("hertz/sjkr/omp") == 0)
-      GTEST_SKIP() << "plugin built without hertz/sjkr/omp";
-    if (k == 1) lmp.cmd("package omp 2");    // before the box, as LAMMPS requires
-    lmp.cmds(mixture("on", k ? omp_pair : table_pair()));
-    lmp.cmd(fmt::format("run {}", kSteps));
-    x[k] = lmp.gather("xu");
+  // newton off too: each thread then also writes the forces on ghost partners
+  for (const char *newton : {"on", "off"}) {
+    std::map<long, std::vector<double>> x[2];
+    for (int k = 0; k < 2; ++k) {
+      Lammps lmp;
+      if (k == 1 && lmp.get()->force->pair_map->count("hertz/sjkr/omp") == 0)
+        GTEST_SKIP() << "plugin built without hertz/sjkr/omp";
+      if (k == 1) lmp.cmd("package omp 2");    // before the box, as LAMMPS requires
+      lmp.cmds(mixture(newton, k ? omp_pair : table_pair()));
+      lmp.cmd(fmt::format("run {}", kSteps));
+      x[k] = lmp.gather("xu");
+    }
+    ASSERT_EQ(x[1].size(), 128U);
+    // threads only change the order in which forces are summed
+    EXPECT_LT(granlube_test::max_abs_diff(x[0], x[1]), kRoundoff) << "newton " << newton;
   }
-  ASSERT_EQ(x[1].size(), 128U);
-  // threads only change the order in which forces are summed
-  EXPECT_LT(granlube_test::max_abs_diff(x[0], x[1]), kRoundoff);
 }
