@@ -183,12 +183,22 @@ TEST(ContactMath, RestitutionIndependentOfSpeedAndSize)
 
 TEST(ContactMath, ElasticContactTimeIsHertzTime)
 {
-  // e = 1: no damping; duration 2.87 (m*^2/(R* Y*^2 v))^(1/5) (2.87 rounds 2.868)
-  const auto c = make_pair_constants(2e6, 2e6, 1.0, 0.0, 0.0);
-  const auto col = collide(c, 0.5, 0.5, 1.0, 1.0, 1.0);
+  // e = 1: no damping. F = K delta^(3/2) with K = kn sqrt(R*): from energy,
+  // delta_max = (5 m* v^2 / (4 K))^(2/5), and the duration is
+  // 2 (delta_max / v) int_0^1 dx / sqrt(1 - x^(5/2)), the integral being
+  // sqrt(pi) Gamma(7/5) / Gamma(9/10) = 1.4716375921623521
+  const double meff = 0.5, reff = 0.25, kn = 2e6, v = 1.0;
+  const double k = kn * std::sqrt(reff);
+  const double exact = 2.0 * std::pow(5.0 * meff * v * v / (4.0 * k), 0.4) / v * 1.4716375921623521;
+  const auto c = make_pair_constants(kn, kn, 1.0, 0.0, 0.0);
+  const auto col = collide(c, 0.5, 0.5, 1.0, 1.0, v);
   EXPECT_NEAR(col.restitution, 1.0, 1e-4);
-  const double th = hertz_contact_time(0.5, 0.25, 2e6, 1.0);
-  EXPECT_NEAR(col.duration / th, 1.0, 0.01);
+  // the collision is counted in steps of t_H/4000: entry and exit each within a step
+  const double th = hertz_contact_time(meff, reff, kn, v);
+  EXPECT_NEAR(col.duration, exact, 2.0 * th / 4000);
+  // hertz_contact_time's 2.87 (m*^2/(R* Y*^2 v))^(1/5) rounds 2 (15/16)^(2/5) 1.47164 = 2.8683
+  EXPECT_NEAR(th / exact, 2.87 / (2.0 * std::pow(15.0 / 16.0, 0.4) * 1.4716375921623521), 1e-12);
+  EXPECT_NEAR(th / exact, 1.0, 1e-3);
 }
 
 TEST(ContactMath, CohesionBalancesWeightAtPredictedOverlap)
