@@ -9,6 +9,7 @@ other findings by amendment C: coverage, contacts, the rms velocity and the
 dry series."""
 
 import math
+import re
 
 # "by more than 2 combined standard errors" (doc/validation.md, sweep rules)
 LIMIT = 2.0
@@ -205,7 +206,6 @@ C3_MARGIN = 8.0
 def _margins(text):
     """The margins that decide a trend in an evidence line: end to end, the
     change of slope, sigma below 1 (a step in the stated direction decides nothing)."""
-    import re
     return re.findall(r"(?:end to end|against the first|below 1 by) ([+-]\d+\.\d+)", text)
 
 

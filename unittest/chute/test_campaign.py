@@ -7,6 +7,7 @@ layout.py, and harvest.py (amendment G) on a finished run kept in git. These scr
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -20,7 +21,6 @@ import aggregate  # noqa: E402
 import harvest  # noqa: E402
 import layout  # noqa: E402
 import rain_check  # noqa: E402
-import shutil  # noqa: E402
 
 failures = []
 
@@ -215,6 +215,14 @@ def after_a_new_machine(tmp):
     p = subprocess.run(b1 + ["--unfinished"], capture_output=True, text=True)
     check(p.returncode == 0 and p.stdout.split() == "--Nr 100 600 --Nr-dry 100 600 --cohesion 1 0".split(),
           "b1_sweep --unfinished: the points without a finished first run ({})".format(p.stdout.strip()))
+    # G5: the cheapest of them, cohesive before dry at the same N_r
+    p = subprocess.run(b1 + ["--next"], capture_output=True, text=True)
+    check(p.returncode == 0 and p.stdout.split() == "--Nr 100 --cohesion 1".split(),
+          "b1_sweep --next: the smallest N_r, cohesive first ({})".format(p.stdout.strip()))
+    write_run(os.path.join(sweep, layout.run_name("10", 100, 1)), [])
+    p = subprocess.run(b1 + ["--next"], capture_output=True, text=True)
+    check(p.returncode == 0 and p.stdout.split() == "--Nr-dry 100 --cohesion 0".split(),
+          "b1_sweep --next: dry 100 before N_r = 600 ({})".format(p.stdout.strip()))
     for n in (100, 600):
         write_run(os.path.join(sweep, layout.run_name("10", n, 1)), [])
     p = subprocess.run(b1 + ["--unfinished"], capture_output=True, text=True)
@@ -224,6 +232,8 @@ def after_a_new_machine(tmp):
         write_run(os.path.join(sweep, layout.run_name("10", n, 0)), [])
     p = subprocess.run(b1 + ["--unfinished"], capture_output=True, text=True)
     check(p.returncode == 1 and not p.stdout.strip(), "b1_sweep --unfinished: exit 1 when every first run is done")
+    p = subprocess.run(b1 + ["--next"], capture_output=True, text=True)
+    check(p.returncode == 1 and not p.stdout.strip(), "b1_sweep --next: exit 1 when every first run is done")
     # harvest: a kept run whose source was moved aside (rerun not finished) is removed
     into = os.path.join(tmp, "g4", "runs")
     kept = os.path.join(ROOT, "doc", "validation", "runs", "sweep", "S10_Nr0_coh1")

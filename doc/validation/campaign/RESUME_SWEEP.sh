@@ -12,11 +12,16 @@ common="--set C=2e4 --set tangential_reduce=yes --set coulomb=strict --set seed=
   --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
 # the points whose first run has not finished (N_r = 0, 20, 100, 300, 600, dry 100, 300, 600
 # at first; G4: a run restored from git is finished, and the frozen sweep.py would prepare it
-# again); once every point has its first run, the sweep call would refuse the reruns' directories
-if points=$(/usr/bin/python3 doc/validation/campaign/b1_sweep.py --unfinished); then
-  nice -n 10 /usr/bin/python3 $C/chute-90f630b-prep76596ce-rainD/sweep.py --preset validation --parallel 2 --np 1 \
+# again), the cheapest first, one at a time (G5: on a machine that may not outlive the session,
+# the points that fit in one); once every point has its first run, the sweep call would refuse
+# the reruns' directories
+last=
+while points=$(/usr/bin/python3 doc/validation/campaign/b1_sweep.py --next); do
+  if [ "$points" = "$last" ]; then echo "RESUME_SWEEP: $points did not finish"; exit 1; fi
+  last=$points
+  nice -n 10 /usr/bin/python3 $C/chute-90f630b-prep76596ce-rainD/sweep.py --preset validation --parallel 1 --np 1 \
     $points --out $C/sweep --set min_blocks=40 --set max_blocks=120 $common
-fi
+done
 # amendment B2's reruns of unbalanced points, from where their production began (B4)
 /usr/bin/python3 doc/validation/campaign/b1_sweep.py $common
 # the verdicts of main's aggregate.py (amendment A1) and the findings of the sweep rules,

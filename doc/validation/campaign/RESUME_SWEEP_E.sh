@@ -3,29 +3,26 @@
 # coats (E1: C = 4e4), with the main sweep's tangential_reduce (yes), Coulomb
 # semantics (strict), seed (7241) and rules (B2, B4, D1), cohesive N_r = 20,
 # 100, 300, 600 only (E2: N_r = 0 and the dry points are the main sweep's).
-# It started once the S = 5 sweep was complete (E5); since amendment G it
-# starts once at most one of the main sweep's first runs is left, beside
-# that run and then B2's reruns, one point at a time. Rerun to resume.
+# It started once the S = 5 sweep was complete (E5); since amendment G5 it
+# runs beside the main sweep from the start, one point at a time, the
+# cheapest first. Rerun to resume.
 set -e
 C=results/campaign
 E=$C/sweepC4e4
-# once at most one of the main sweep's first runs is left, so that no core idles
-# (how many are left; 99 if b1_sweep.py fails, so that a failure waits)
-left() {
-  if out=$(/usr/bin/python3 doc/validation/campaign/b1_sweep.py --first-pass-done); then echo 0
-  elif [ $? -eq 1 ]; then echo "$out" | sed -n 's/.*not finished: //p' | tr ',' '\n' | grep -c .
-  else echo 99; fi
-}
-until [ "$(left)" -le 1 ]; do sleep 600; done
 common="--set C=4e4 --set tangential_reduce=yes --set coulomb=strict --set seed=7241
   --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
 mkdir -p $E
-# the points whose first run has not finished (G4: not those restored from git); once every
-# point has its first run, the sweep call would refuse the reruns' directories
-if points=$(/usr/bin/python3 doc/validation/campaign/b1_sweep.py --unfinished --sweep sweepC4e4); then
+# the frozen decks, the plugin and the kept runs: RESUME_SWEEP's SETUP.sh
+until [ -f $C/SETUP.done ]; do sleep 30; done
+# the points whose first run has not finished (G4: not those restored from git), the cheapest
+# first (G5); once every point has its first run, the sweep call would refuse the reruns' directories
+last=
+while points=$(/usr/bin/python3 doc/validation/campaign/b1_sweep.py --next --sweep sweepC4e4); do
+  if [ "$points" = "$last" ]; then echo "RESUME_SWEEP_E: $points did not finish"; exit 1; fi
+  last=$points
   nice -n 10 /usr/bin/python3 $C/chute-90f630b-prep76596ce-rainD/sweep.py --preset validation --parallel 1 --np 1 \
     $points --out $E --set min_blocks=40 --set max_blocks=120 $common
-fi
+done
 # B2's reruns of unbalanced points, from where their production began (B4)
 /usr/bin/python3 doc/validation/campaign/b1_sweep.py --sweep sweepC4e4 $common
 # the findings need N_r = 0 and the dry points: the main sweep's run directories (E2)

@@ -38,4 +38,6 @@ if [ ! -f $C/granlubeplugin-30a9684.so ]; then
 fi
 # amendment G4: the finished runs kept in git, where this machine has none of its own
 /usr/bin/python3 doc/validation/campaign/harvest.py --restore --campaign $C
+# RESUME_SWEEP_E waits for this
+date > $C/SETUP.done
 echo "SETUP: $C has the frozen decks and granlubeplugin-30a9684.so"

@@ -10,6 +10,7 @@ it does; --dry-run only prints. Rerun to resume.
     doc/validation/campaign/b1_sweep.py --first-pass-done [--campaign DIR] [--S 5 | --sweep NAME]
     doc/validation/campaign/b1_sweep.py --all-done [--campaign DIR] [--S 5 | --sweep NAME]
     doc/validation/campaign/b1_sweep.py --unfinished [--campaign DIR] [--S 5 | --sweep NAME]
+    doc/validation/campaign/b1_sweep.py --next [--campaign DIR] [--S 5 | --sweep NAME]
 
 --first-pass-done exits 0 once every point has its first run finished (in the
 sweep or moved aside for its rerun), 1 before: then the sweep's own call must
@@ -20,6 +21,10 @@ every point that was `unbalanced` rerun to its end; 1 before.
 run has not finished (--Nr ... --Nr-dry ... --cohesion ...), and exits 1
 if there are none: the sweep's call runs only those, since the frozen
 sweep.py would prepare a run restored from git (harvest.py) again.
+--next prints the same options for the cheapest of those points only (the
+smallest N_r, with cohesion first), and exits 1 if there are none: on a
+machine that may not outlive the session (amendment G5), the points that fit
+in one run first.
 A first run restored from git has no restart files: its rerun runs from
 its preparation, which on one rank is the same trajectory as B4's start
 from where its production began.
@@ -51,7 +56,9 @@ def main(argv):
     first_pass = "--first-pass-done" in argv
     all_done = "--all-done" in argv
     unfinished = "--unfinished" in argv
-    sweep_args = [a for a in argv if a not in ("--dry-run", "--first-pass-done", "--all-done", "--unfinished")]
+    cheapest = "--next" in argv
+    sweep_args = [a for a in argv if a not in ("--dry-run", "--first-pass-done", "--all-done", "--unfinished",
+                                               "--next")]
     campaign = os.path.join("results", "campaign")
     if "--campaign" in sweep_args:
         k = sweep_args.index("--campaign")
@@ -73,7 +80,9 @@ def main(argv):
     first_dir = os.path.join(campaign, "superseded", name + "-first")
     waiting = [p for p in points(S, spec) if not os.path.isdir(os.path.join(first_dir, p)) and
                not os.path.exists(os.path.join(sweep, p, "analysis.done"))]
-    if unfinished:
+    if cheapest and waiting:
+        waiting = [min(waiting, key=lambda p: (float(p.split("_")[1][2:]), not p.endswith("coh1")))]
+    if unfinished or cheapest:
         nr = [p.split("_")[1][2:] for p in waiting if p.endswith("coh1")]
         dry = [p.split("_")[1][2:] for p in waiting if p.endswith("coh0")]
         if not waiting:
