@@ -551,6 +551,49 @@ timestep 1e-5
     }
 }
 
+// The same sliding contact twice, one at each end of the box: on 2 ranks
+// (mpi.two_ranks, processors * 1 1) each rank owns one. After read_restart,
+// every rank must take tangential_reduce yes from the file (rank 0 reads it),
+// so both lubricant spheres slide at mu times the net normal force; with the
+// default (no) a sphere's limit would be mu (F.n + F_coh), 71% higher here.
+TEST(PairHertzSJKR, TangentialReduceFromARestartFileOnEveryRank)
+{
+  const double ri = 0.5, rj = 0.05, delta = 0.002, c = 1e5, mu = 0.1;
+  const double r = ri + rj - delta;
+  const std::string dir = granlube_test::shared_tempdir();
+  {
+    Lammps lmp;
+    lmp.cmds("processors * 1 1\n" + two_type_setup(fmt::format("{}", c)));
+    lmp.cmd("pair_style hertz/sjkr dt_check no tangential_reduce yes");
+    for (const double x0 : {-3.0, 3.0})
+      lmp.cmds(fmt::format("create_atoms 1 single {} 0 0\ncreate_atoms 2 single {} 0 0\n", x0,
+                           x0 + r));
+    lmp.cmds(fmt::format(R"(
+set type 1 diameter 1.0 mass 1.0
+set type 2 diameter 0.1 mass {}
+set type 2 vy 50
+timestep 1e-5
+run 1
+)",
+                         kLubeMass));
+    lmp.cmd("write_restart " + dir + "/reduce.restart");
+  }
+  Lammps lmp;
+  // a restart file does not keep the processor grid
+  lmp.cmds("atom_modify map array\nprocessors * 1 1\n");
+  lmp.cmd("read_restart " + dir + "/reduce.restart");
+  lmp.cmd("run 0");
+  const auto forces = lmp.gather("f");
+  for (const long lube : {2L, 4L}) {
+    const auto &f = forces.at(lube);
+    ASSERT_GT(f[0], 0.0) << "atom " << lube << ": the test needs a repulsive contact";
+    const double limit = mu * f[0];
+    EXPECT_NEAR(std::hypot(f[1], f[2]), limit, 1e-9 * limit) << "atom " << lube;
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (granlube_test::is_rank0()) std::system(("rm -rf " + dir).c_str());
+}
+
 TEST(PairHertzSJKR, TimestepCheckWarnsNamingThePair)
 {
   const std::string log = log_of(R"(
