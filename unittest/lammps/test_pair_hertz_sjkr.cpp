@@ -552,43 +552,54 @@ timestep 1e-5
 }
 
 // The same sliding contact twice, one at each end of the box: on 2 ranks
-// (mpi.two_ranks, processors * 1 1) each rank owns one. After read_restart,
-// every rank must take tangential_reduce yes from the file (rank 0 reads it),
-// so both lubricant spheres slide at mu times the net normal force; with the
-// default (no) a sphere's limit would be mu (F.n + F_coh), 71% higher here.
-TEST(PairHertzSJKR, TangentialReduceFromARestartFileOnEveryRank)
+// (mpi.two_ranks, processors * 1 1) each rank owns one. After read_restart
+// every rank must take the pair style's settings from the file (rank 0 reads
+// them). After a step with tangential_reduce yes, both lubricant spheres slide
+// at mu times the net normal force (with the default, no, the limit would be
+// mu (F.n + F_coh), 71% higher here). A file written before any step holds
+// fresh contacts: in setup with coulomb liggghts their force is the damping
+// gamma_t |v_t| (see CoulombStrictCapsTheDampedStickForce_LiggghtsDoesNot);
+// the default, strict, would cap it at mu F.n.
+TEST(PairHertzSJKR, SettingsFromARestartFileOnEveryRank)
 {
-  const double ri = 0.5, rj = 0.05, delta = 0.002, c = 1e5, mu = 0.1;
+  const double ri = 0.5, rj = 0.05, delta = 0.002, c = 1e5, mu = 0.1, vt = 50.0, e = 0.3;
   const double r = ri + rj - delta;
+  const double reff = ri * rj / (ri + rj), meff = kLubeMass / (1.0 + kLubeMass);
+  const double beta = std::log(e) / std::sqrt(std::log(e) * std::log(e) + M_PI * M_PI);
+  const double gamma_t =
+      2.0 * std::sqrt(5.0 / 6.0) * std::fabs(beta) * std::sqrt(kKt * std::sqrt(reff * delta) * meff);
   const std::string dir = granlube_test::shared_tempdir();
-  {
-    Lammps lmp;
-    lmp.cmds("processors * 1 1\n" + two_type_setup(fmt::format("{}", c)));
-    lmp.cmd("pair_style hertz/sjkr dt_check no tangential_reduce yes");
-    for (const double x0 : {-3.0, 3.0})
-      lmp.cmds(fmt::format("create_atoms 1 single {} 0 0\ncreate_atoms 2 single {} 0 0\n", x0,
-                           x0 + r));
-    lmp.cmds(fmt::format(R"(
+  for (const char *setting : {"tangential_reduce yes", "coulomb liggghts"}) {
+    const bool reduce = std::string(setting) == "tangential_reduce yes";
+    {
+      Lammps lmp;
+      lmp.cmds("processors * 1 1\n" + two_type_setup(fmt::format("{}", c)));
+      lmp.cmd(fmt::format("pair_style hertz/sjkr dt_check no {}", setting));
+      for (const double x0 : {-3.0, 3.0})
+        lmp.cmds(fmt::format("create_atoms 1 single {} 0 0\ncreate_atoms 2 single {} 0 0\n", x0,
+                             x0 + r));
+      lmp.cmds(fmt::format(R"(
 set type 1 diameter 1.0 mass 1.0
 set type 2 diameter 0.1 mass {}
-set type 2 vy 50
+set type 2 vy {}
 timestep 1e-5
-run 1
 )",
-                         kLubeMass));
-    lmp.cmd("write_restart " + dir + "/reduce.restart");
-  }
-  Lammps lmp;
-  // a restart file does not keep the processor grid
-  lmp.cmds("atom_modify map array\nprocessors * 1 1\n");
-  lmp.cmd("read_restart " + dir + "/reduce.restart");
-  lmp.cmd("run 0");
-  const auto forces = lmp.gather("f");
-  for (const long lube : {2L, 4L}) {
-    const auto &f = forces.at(lube);
-    ASSERT_GT(f[0], 0.0) << "atom " << lube << ": the test needs a repulsive contact";
-    const double limit = mu * f[0];
-    EXPECT_NEAR(std::hypot(f[1], f[2]), limit, 1e-9 * limit) << "atom " << lube;
+                           kLubeMass, vt));
+      if (reduce) lmp.cmd("run 1");
+      lmp.cmd("write_restart " + dir + "/settings.restart");
+    }
+    Lammps lmp;
+    // a restart file does not keep the processor grid
+    lmp.cmds("atom_modify map array\nprocessors * 1 1\n");
+    lmp.cmd("read_restart " + dir + "/settings.restart");
+    lmp.cmd("run 0");
+    const auto forces = lmp.gather("f");
+    for (const long lube : {2L, 4L}) {
+      const auto &f = forces.at(lube);
+      ASSERT_GT(f[0], 0.0) << "atom " << lube << ": the test needs a repulsive contact";
+      const double expected = reduce ? mu * f[0] : gamma_t * vt;
+      EXPECT_NEAR(std::hypot(f[1], f[2]), expected, 1e-9 * expected) << setting << ", atom " << lube;
+    }
   }
   MPI_Barrier(MPI_COMM_WORLD);
   if (granlube_test::is_rank0()) std::system(("rm -rf " + dir).c_str());
