@@ -221,8 +221,15 @@ TEST(ContactMath, CohesionBalancesWeightAtPredictedOverlap)
     (net(mid) > 0.0 ? hi : lo) = mid;
   }
   const double delta = 0.5 * (lo + hi);
-  // small-overlap estimate delta/R* ~ (2 pi C/kn)^2, about 0.5% here
-  EXPECT_NEAR(delta / reff, std::pow(2.0 * pi * cval / kn, 2), 0.05 * delta / reff);
+  // Small overlap: the lens area is 2 pi R* delta (1 + eps), eps = 3 delta/(2 S)
+  // - delta/(2 R*) (S = ri + rj), so kn sqrt(R* delta) delta = C A + W gives
+  // delta = delta0 (1 + 2 eps + 2 W/(2 pi C R* delta0)), delta0/R* = (2 pi C/kn)^2,
+  // to second order in delta0/R* (here 0.0050: the first-order terms are -0.38%
+  // and +0.04%, the second about 2.5e-5)
+  const double delta0 = std::pow(2.0 * pi * cval / kn, 2) * reff;
+  const double eps = 1.5 * delta0 / (ri + rj) - delta0 / (2.0 * reff);
+  const double predicted = delta0 * (1.0 + 2.0 * eps + weight / (pi * cval * reff * delta0));
+  EXPECT_NEAR(delta / predicted, 1.0, 2.0 * std::pow(delta0 / reff, 2));
   double history[3] = {0, 0, 0};
   ContactOutput out{};
   hertz_sjkr_contact(c, head_on(ri, rj, delta, 0.0, 1e-3), history, 1e-5, true, false, true, out);
