@@ -67,23 +67,35 @@ namespace granlube_detail {
   // in a collection of their own) is not searched: say which, once per run
   // (the collection cutoffs exist only after Neighbor::init, so this runs at
   // the first evaluation).
+  // Under neighbor multi/old each type pair's stencil reaches as far as its
+  // own cutoff plus the skin (npair_multi_old skips the bins beyond it).
   inline void warn_unsearched_type_pairs(LAMMPS *lmp, const char *style, const TypeRadii &r)
   {
     const Neighbor *neighbor = lmp->neighbor;
+    const bool multi_old = neighbor->style == Neighbor::MULTI_OLD;
     // collection/interval sorts atoms by size, not type: not checked
-    if (neighbor->style != Neighbor::MULTI || neighbor->interval_collection_flag ||
-        !neighbor->type2collection || !neighbor->cutcollectionsq)
+    if (multi_old ? !neighbor->cutneighsq
+                  : (neighbor->style != Neighbor::MULTI || neighbor->interval_collection_flag ||
+                     !neighbor->type2collection || !neighbor->cutcollectionsq))
       return;
     std::string missed;
     for (int i = 1; i <= lmp->atom->ntypes; i++)
       for (int j = i; j <= lmp->atom->ntypes; j++) {
         const double need = needed_reach(r, i, j, neighbor->skin);
         if (need == 0.0) continue;
-        const double reach = sqrt(neighbor->cutcollectionsq[neighbor->type2collection[i]]
-                                                           [neighbor->type2collection[j]]);
+        const double reach = multi_old ? sqrt(neighbor->cutneighsq[i][j])
+                                       : sqrt(neighbor->cutcollectionsq[neighbor->type2collection[i]]
+                                                                       [neighbor->type2collection[j]]);
         if (reach * (1.0 + 1e-12) < need) missed += fmt::format(" {}-{}", i, j);
       }
-    if (!missed.empty() && lmp->comm->me == 0)
+    if (missed.empty() || lmp->comm->me != 0) return;
+    if (multi_old)
+      lmp->error->warning(FLERR,
+                          "Compute {}: under neighbor multi/old type pair(s){} are searched less "
+                          "far than their contact distance (plus the skin for moving spheres); "
+                          "some of their contacts are not counted (neighbor bin counts them)",
+                          style, missed);
+    else
       lmp->error->warning(FLERR,
                           "Compute {}: under neighbor multi the collections of type pair(s){} are "
                           "searched less far than their contact distance (plus the skin for "
@@ -110,12 +122,25 @@ namespace granlube_detail {
                       "Compute {}: the neighbor list reaches {:.6g}, less than the {:.6g} its "
                       "contacts need (the contact distance, largest radius {:.6g}, plus the skin "
                       "{:.6g} for pairs with a moving sphere), and would miss contacts between "
-                      "list builds (the pair style's cutoff must cover the contact distance)",
+                      "list builds (the pair style's cutoff must cover the contact distance; for two "
+                      "frozen spheres larger than the moving ones, a larger skin does)",
                       style, range, need, rmax, skin);
     if (!multi_checked) {
       multi_checked = true;
       warn_unsearched_type_pairs(lmp, style, r);
     }
+  }
+
+  // The share of a listed pair (i local, j local or ghost) that this rank
+  // counts. With newton off a pair across ranks or a periodic boundary is
+  // listed from both ends, whose distances (each from its own image) can differ
+  // in the last bit: only the lower-ID end's view counts, for both spheres (the
+  // ghost's share goes home by reverse communication), so that both agree with
+  // the global count. An atom touching its own image is listed from both ends.
+  inline double pair_share(bool newton_pair, bool j_local, tagint tag_i, tagint tag_j)
+  {
+    if (newton_pair || j_local) return 1.0;
+    return tag_i < tag_j ? 1.0 : tag_i == tag_j ? 0.5 : 0.0;
   }
 
   // at init, before Neighbor::init updates its own exclude flag

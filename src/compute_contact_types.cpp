@@ -122,28 +122,26 @@ void ComputeContactTypes::tally(bool peratom)
 
       const int ti = type[i] - 1;
       const int tj = type[j] - 1;
-      // an atom touching its own image is listed from both ends on this rank
-      const double weight =
-          (newton_pair || j < nlocal) ? 1.0 : tag[i] < tag[j] ? 1.0 : tag[i] == tag[j] ? 0.5 : 0.0;
-      if (weight > 0.0) {
-        local_matrix[ti * ntypes + tj] += weight;
-        if (ti != tj) local_matrix[tj * ntypes + ti] += weight;
-      }
+      const double share = granlube_detail::pair_share(newton_pair, j < nlocal, tag[i], tag[j]);
+      if (share == 0.0) continue;
+      local_matrix[ti * ntypes + tj] += share;
+      if (ti != tj) local_matrix[tj * ntypes + ti] += share;
 
       if (peratom) {
         if (in_i) {
-          counts[i][tj] += 1.0;
-          counts[i][ntypes] += 1.0;
+          counts[i][tj] += share;
+          counts[i][ntypes] += share;
         }
-        if (in_j && (newton_pair || j < nlocal)) {
-          counts[j][ti] += 1.0;
-          counts[j][ntypes] += 1.0;
+        if (in_j) {
+          counts[j][ti] += share;
+          counts[j][ntypes] += share;
         }
       }
     }
   }
 
-  if (peratom && newton_pair) comm->reverse_comm(this);
+  // ghosts' shares: with newton on, and with newton off from the lower-ID end
+  if (peratom) comm->reverse_comm(this);
   MPI_Allreduce(local_matrix, &matrix[0][0], ntypes * ntypes, MPI_DOUBLE, MPI_SUM, world);
 }
 

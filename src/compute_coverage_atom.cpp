@@ -122,7 +122,10 @@ void ComputeCoverageAtom::compute_peratom()
   double **x = atom->x;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
-  const int nall = atom->nlocal + atom->nghost;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) coverage[i] = 0.0;
 
   const bool cap = (area == Area::CAP);
@@ -138,19 +141,21 @@ void ComputeCoverageAtom::compute_peratom()
       if (!add_i && !add_j) continue;
       double rsq;
       if (!gc::touching(x[i], x[j], radius[i], radius[j], rsq)) continue;
+      const double share = granlube_detail::pair_share(newton_pair, j < nlocal, tag[i], tag[j]);
+      if (share == 0.0) continue;
       if (cap) {
         const double r = sqrt(rsq);
-        if (add_i) coverage[i] += gc::coverage_cap(radius[i], radius[j], r);
-        if (add_j) coverage[j] += gc::coverage_cap(radius[j], radius[i], r);
+        if (add_i) coverage[i] += share * gc::coverage_cap(radius[i], radius[j], r);
+        if (add_j) coverage[j] += share * gc::coverage_cap(radius[j], radius[i], r);
       } else {
-        if (add_i) coverage[i] += gc::coverage_projected(radius[i], radius[j]);
-        if (add_j) coverage[j] += gc::coverage_projected(radius[j], radius[i]);
+        if (add_i) coverage[i] += share * gc::coverage_projected(radius[i], radius[j]);
+        if (add_j) coverage[j] += share * gc::coverage_projected(radius[j], radius[i]);
       }
     }
   }
 
-  // with newton on, a pair with a ghost partner is seen by one rank only
-  if (force->newton_pair) comm->reverse_comm(this);
+  // ghosts' shares: with newton on, and with newton off from the lower-ID end
+  comm->reverse_comm(this);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -198,7 +198,8 @@ run 0
 // rounds to 1 on one side and to 1 - 2e-16 on the other: the image of atom 2
 // (x2 + L) gives dx = -1.0 exactly, the image of atom 1 (x1 - L) gives
 // -0.9999999999999998. With newton off the pair is listed from both atoms;
-// the contact must still count once in whole (0 or 1), not 1/2.
+// the contact must still count once in whole (0 or 1), not 1/2, and both
+// spheres must agree with that count: contacts and coverage per atom.
 TEST(Computes, ContactOneUlpFromTouchingAcrossTheBoundaryCountsInWhole)
 {
   for (const char *newton : {"on", "off"}) {
@@ -218,9 +219,17 @@ create_atoms 1 single 0.6462543023550393 2 2 units box
 set type * diameter 1.0 mass 1.0
 )",
                          newton));
-    lmp.cmds(kPair + "compute ct all contact/types\ncompute cta all contact/types/atom\nrun 0\n");
+    lmp.cmds(kPair + "compute ct all contact/types\ncompute cta all contact/types/atom\n"
+                     "compute cov all coverage/atom all\nrun 0\n");
     const double n = lmp.global_scalar("ct");
     EXPECT_TRUE(n == 0.0 || n == 1.0) << "newton " << newton << ": " << n << " contacts";
+    // equal spheres: a contact covers 1/4 of each (pi R^2 / 4 pi R^2)
+    const auto z = lmp.peratom("cta", 2);
+    const auto cov = lmp.peratom("cov");
+    for (long id : {1L, 2L}) {
+      EXPECT_EQ(z.at(id), n) << "newton " << newton << ", atom " << id;
+      EXPECT_EQ(cov.at(id), 0.25 * n) << "newton " << newton << ", atom " << id;
+    }
     std::cerr << "newton " << newton << ": " << n << " contacts\n";
   }
 }
@@ -615,4 +624,13 @@ pair_style hertz/sjkr dt_check no
                                   "type pair(s) 3-3 are searched less far") != std::string::npos;
     EXPECT_EQ(warned, c.contacts == 0.0) << c.neighbor << text.substr(text.find("WARNING") == std::string::npos ? 0 : text.find("WARNING"), 300);
   }
+  // multi/old: a type pair's stencil stops at its own cutoff (0 for 3-3)
+  const std::string text = granlube_test::log_of_run(
+      deck + "neighbor 0.05 multi/old\ncomm_modify mode multi/old vel yes\ncompute ct all contact/types\n"
+             "thermo_style custom step c_ct[3][3]\nrun 0\n");
+  if (granlube_test::is_rank0())
+    EXPECT_NE(text.find("WARNING: Compute contact/types: under neighbor multi/old type pair(s) 3-3 are "
+                        "searched less far"),
+              std::string::npos)
+        << text.substr(text.find("WARNING") == std::string::npos ? 0 : text.find("WARNING"), 300);
 }
