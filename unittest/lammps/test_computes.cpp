@@ -234,6 +234,36 @@ set type * diameter 1.0 mass 1.0
   }
 }
 
+// A unit sphere in a periodic cell 0.9 long in x touches its own images on
+// both sides: one contact per cell (shared by the sphere and its image), two
+// per sphere, each covering 1/4 of it. With newton off the pair is listed from
+// both images (half a contact each), with newton on once.
+TEST(Computes, SphereTouchingItsOwnImagesCountsOneContactPerCell)
+{
+  for (const char *newton : {"on", "off"}) {
+    Lammps lmp;
+    lmp.cmds(fmt::format(R"(
+units lj
+atom_style sphere
+atom_modify map array
+boundary p p p
+newton {}
+region box block 0 0.9 0 4 0 4 units box
+create_box 2 box
+comm_modify vel yes
+neighbor 0.05 bin
+create_atoms 1 single 0.45 2 2 units box
+set type * diameter 1.0 mass 1.0
+)",
+                         newton));
+    lmp.cmds(kPair + "compute ct all contact/types\ncompute cta all contact/types/atom\n"
+                     "compute cov all coverage/atom all\nrun 0\n");
+    EXPECT_EQ(lmp.global_scalar("ct"), 1.0) << "newton " << newton;
+    EXPECT_EQ(lmp.peratom("cta", 2).at(1), 2.0) << "newton " << newton;
+    EXPECT_EQ(lmp.peratom("cov").at(1), 0.5) << "newton " << newton;
+  }
+}
+
 TEST(Computes, BadInputErrors)
 {
   const std::string box = R"(
