@@ -2,7 +2,8 @@
    granlube: the computes count contacts from an occasional neighbor list.
    LAMMPS rebuilds it only when the pair lists are rebuilt, and in between
    spheres close in by up to the skin, so the list (and the ghosts) must
-   reach 2 R_max + skin: the pair style's cutoff must cover 2 R_max. A shorter
+   reach 2 R_max + skin (of the spheres whose contacts the compute counts): the
+   pair style's cutoff must cover 2 R_max. A shorter
    one (e.g. pair_style zero 0.8 for d = 1) would leave contacts out and
    the counts silently low, so they stop instead. Pairs that neigh_modify
    exclude or include drops are missing from every list: a warning says so.
@@ -27,19 +28,21 @@ namespace LAMMPS_NS {
 namespace granlube_detail {
 
   // Largest radius per type among moving and among frozen spheres (fix
-  // freeze groups), over all ranks; index 0 unused, 0.0 where a type has none.
-  // Frozen spheres never close in on each other, so their pairs need no skin.
+  // freeze groups) of a group, over all ranks; index 0 unused, 0.0 where the
+  // group has no sphere of a type. Frozen spheres never close in on each
+  // other, so their pairs need no skin.
   struct TypeRadii {
     std::vector<double> moving, frozen;
   };
 
-  inline TypeRadii type_radii(LAMMPS *lmp)
+  inline TypeRadii type_radii(LAMMPS *lmp, int groupbit)
   {
     int frozen_bits = 0;
     for (const auto *fix : lmp->modify->get_fix_by_style("^freeze")) frozen_bits |= fix->groupbit;
     const int ntypes = lmp->atom->ntypes;
     std::vector<double> local(2 * (ntypes + 1), 0.0), all(2 * (ntypes + 1), 0.0);
     for (int i = 0; i < lmp->atom->nlocal; i++) {
+      if (!(lmp->atom->mask[i] & groupbit)) continue;
       const int k = lmp->atom->type[i] + ((lmp->atom->mask[i] & frozen_bits) ? ntypes + 1 : 0);
       local[k] = MAX(local[k], lmp->atom->radius[i]);
     }
@@ -48,16 +51,17 @@ namespace granlube_detail {
             std::vector<double>(all.begin() + ntypes + 1, all.end())};
   }
 
-  // how far a list must reach so that no contact of types i, j is missed
-  // between list builds: the contact distance, plus the skin unless both
-  // spheres are frozen; 0 where the types have no spheres
-  inline double needed_reach(const TypeRadii &r, int i, int j, double skin)
+  // how far a list must reach so that no contact between a sphere of type i
+  // in a and one of type j in b is missed between list builds: the contact
+  // distance, plus the skin unless both spheres are frozen; 0 where there are
+  // no such spheres
+  inline double needed_reach(const TypeRadii &a, const TypeRadii &b, int i, int j, double skin)
   {
     double need = 0.0;
-    if (r.moving[i] > 0.0 && r.moving[j] > 0.0) need = MAX(need, r.moving[i] + r.moving[j] + skin);
-    if (r.moving[i] > 0.0 && r.frozen[j] > 0.0) need = MAX(need, r.moving[i] + r.frozen[j] + skin);
-    if (r.frozen[i] > 0.0 && r.moving[j] > 0.0) need = MAX(need, r.frozen[i] + r.moving[j] + skin);
-    if (r.frozen[i] > 0.0 && r.frozen[j] > 0.0) need = MAX(need, r.frozen[i] + r.frozen[j]);
+    if (a.moving[i] > 0.0 && b.moving[j] > 0.0) need = MAX(need, a.moving[i] + b.moving[j] + skin);
+    if (a.moving[i] > 0.0 && b.frozen[j] > 0.0) need = MAX(need, a.moving[i] + b.frozen[j] + skin);
+    if (a.frozen[i] > 0.0 && b.moving[j] > 0.0) need = MAX(need, a.frozen[i] + b.moving[j] + skin);
+    if (a.frozen[i] > 0.0 && b.frozen[j] > 0.0) need = MAX(need, a.frozen[i] + b.frozen[j]);
     return need;
   }
 
@@ -69,7 +73,8 @@ namespace granlube_detail {
   // the first evaluation).
   // Under neighbor multi/old each type pair's stencil reaches as far as its
   // own cutoff plus the skin (npair_multi_old skips the bins beyond it).
-  inline void warn_unsearched_type_pairs(LAMMPS *lmp, const char *style, const TypeRadii &r)
+  inline void warn_unsearched_type_pairs(LAMMPS *lmp, const char *style, const TypeRadii &a,
+                                         const TypeRadii &b)
   {
     const Neighbor *neighbor = lmp->neighbor;
     const bool multi_old = neighbor->style == Neighbor::MULTI_OLD;
@@ -81,7 +86,8 @@ namespace granlube_detail {
     std::string missed;
     for (int i = 1; i <= lmp->atom->ntypes; i++)
       for (int j = i; j <= lmp->atom->ntypes; j++) {
-        const double need = needed_reach(r, i, j, neighbor->skin);
+        const double need =
+            MAX(needed_reach(a, b, i, j, neighbor->skin), needed_reach(a, b, j, i, neighbor->skin));
         if (need == 0.0) continue;
         const double reach = multi_old ? sqrt(neighbor->cutneighsq[i][j])
                                        : sqrt(neighbor->cutcollectionsq[neighbor->type2collection[i]]
@@ -104,16 +110,19 @@ namespace granlube_detail {
                           style, missed);
   }
 
-  // The list must reach every contact that can form between list builds;
-  // checked at every evaluation, the multi search once per run (checked).
-  inline void check_contact_range(LAMMPS *lmp, const char *style, bool &multi_checked)
+  // The list must reach every contact that can form between list builds
+  // between a sphere of group_bit and one of partner_bit; checked at every
+  // evaluation, the multi search once per run (checked).
+  inline void check_contact_range(LAMMPS *lmp, const char *style, bool &multi_checked,
+                                  int group_bit, int partner_bit)
   {
-    const TypeRadii r = type_radii(lmp);
+    const TypeRadii a = type_radii(lmp, group_bit);
+    const TypeRadii b = type_radii(lmp, partner_bit);
     const double skin = lmp->neighbor->skin;
     double need = 0.0, rmax = 0.0;
     for (int i = 1; i <= lmp->atom->ntypes; i++) {
-      rmax = MAX(rmax, MAX(r.moving[i], r.frozen[i]));
-      for (int j = i; j <= lmp->atom->ntypes; j++) need = MAX(need, needed_reach(r, i, j, skin));
+      rmax = MAX(rmax, MAX(MAX(a.moving[i], a.frozen[i]), MAX(b.moving[i], b.frozen[i])));
+      for (int j = 1; j <= lmp->atom->ntypes; j++) need = MAX(need, needed_reach(a, b, i, j, skin));
     }
     const double range = lmp->neighbor->cutneighmax;
     // relative slack: cutoff + skin and 2 R_max + skin may round apart
@@ -127,7 +136,7 @@ namespace granlube_detail {
                       style, range, need, rmax, skin);
     if (!multi_checked) {
       multi_checked = true;
-      warn_unsearched_type_pairs(lmp, style, r);
+      warn_unsearched_type_pairs(lmp, style, a, b);
     }
   }
 

@@ -90,7 +90,8 @@ void ComputeContactTypes::tally(bool peratom)
     array_atom = counts;
   }
 
-  granlube_detail::check_contact_range(lmp, style, multi_checked);
+  // a contact counts when either sphere is in the group
+  granlube_detail::check_contact_range(lmp, style, multi_checked, groupbit, 1);
   neighbor->build_one(list);
 
   double **x = atom->x;

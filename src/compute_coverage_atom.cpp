@@ -108,7 +108,7 @@ void ComputeCoverageAtom::compute_peratom()
 
   // write_dump and variables evaluate without an init: group2 may be gone since
   jgroupbit = group2_bitmask();
-  granlube_detail::check_contact_range(lmp, "coverage/atom", multi_checked);
+  granlube_detail::check_contact_range(lmp, "coverage/atom", multi_checked, groupbit, jgroupbit);
   // a sphere without surface has no covered fraction (1/R^2 would be inf)
   tagint point = MAXTAGINT, point_all;
   for (int i = 0; i < atom->nlocal; i++)

@@ -552,6 +552,47 @@ group all2 type 1
   EXPECT_DOUBLE_EQ(lmp.global_scalar("c"), 3.0 * 64);
 }
 
+// coverage/atom needs the reach of its own pairs only: lubricant (d = 0.1) on
+// bulk (d = 1) needs 0.55 + skin 0.05, which pair_style zero 0.6 covers,
+// although bulk-bulk contacts (1.05) would not be; contact/types counts
+// those and stops.
+TEST(Computes, CoverageNeedsTheReachOfItsGroupPairsOnly)
+{
+  const std::string deck = R"(
+units lj
+atom_style sphere
+atom_modify map array
+comm_modify vel yes
+region box block -3 3 -3 3 -3 3
+create_box 2 box
+create_atoms 1 single -1.2 0 0
+create_atoms 1 single 1.2 0 0
+create_atoms 2 single 1.2 0 0.549
+set type 1 diameter 1.0 mass 1.0
+set type 2 diameter 0.1 mass 4.17e-4
+group bulk type 1
+group lube type 2
+neighbor 0.05 bin
+pair_style zero 0.6
+pair_coeff * *
+)";
+  {
+    Lammps lmp;
+    lmp.cmds(deck + "compute cov bulk coverage/atom lube\ncompute s bulk reduce sum c_cov\n"
+                    "thermo_style custom step c_s\nrun 0\n");
+    EXPECT_DOUBLE_EQ(lmp.peratom("cov").at(2), 1.0 / 400.0);
+    EXPECT_EQ(lmp.peratom("cov").at(1), 0.0);
+  }
+  EXPECT_LAMMPS_ERROR(deck + "compute c all contact/types\nthermo_style custom step c_c\nrun 0\n",
+                      "Compute contact/types: the neighbor list reaches 0.65, less than the 1.05 its "
+                      "contacts need");
+  // bulk on bulk needs 1.05
+  EXPECT_LAMMPS_ERROR(deck + "compute cov bulk coverage/atom bulk\ncompute s bulk reduce sum c_cov\n"
+                             "thermo_style custom step c_s\nrun 0\n",
+                      "Compute coverage/atom: the neighbor list reaches 0.65, less than the 1.05 its "
+                      "contacts need");
+}
+
 TEST(Computes, ExcludedPairsAreWarnedAbout)
 {
   // neigh_modify exclude and include drop pairs from the computes' lists too
