@@ -272,6 +272,11 @@ def after_a_new_machine(tmp):
     check("S10_Nr0_coh1 has no restart files (restored from git): again from its preparation" in p.stdout
           and "S10_Nr300_coh1" not in p.stdout and os.path.exists(state), "b1_sweep: a restored unbalanced point is rerun from its preparation, a finished rerun is left ({})".format(
               p.stdout.strip().splitlines()[:3]))
+    # G7: RESUME_SWEEP_E runs the main sweep's reruns while its first runs go on: b1_sweep stops
+    # with exit 1 at the first point whose first run has not finished (here N_r = 20)
+    check(p.returncode == 1 and p.stdout.strip().splitlines()[-1] == "b1_sweep.py: S10_Nr20_coh1 has not finished",
+          "b1_sweep: the reruns before the first unfinished point, then exit 1 there ({})".format(
+              p.stdout.strip().splitlines()[-1:]))
 
 
 def parsing():

@@ -22,8 +22,9 @@ while points=$(/usr/bin/python3 doc/validation/campaign/b1_sweep.py --next); do
   nice -n 10 /usr/bin/python3 $C/chute-90f630b-prep76596ce-rainD/sweep.py --preset validation --parallel 1 --np 1 \
     $points --out $C/sweep --set min_blocks=40 --set max_blocks=120 $common
 done
-# amendment B2's reruns of unbalanced points, from where their production began (B4)
-/usr/bin/python3 doc/validation/campaign/b1_sweep.py $common
+# amendment B2's reruns of unbalanced points, from where their production began (B4); the lock
+# waits for RESUME_SWEEP_E if it runs one of them (G7)
+flock $C/b1_sweep.lock /usr/bin/python3 doc/validation/campaign/b1_sweep.py $common
 # the verdicts of main's aggregate.py (amendment A1) and the findings of the sweep rules,
 # with the realization spreads of amendments B6b and C (doc/validation/campaign/ensemble.py)
 /usr/bin/python3 examples/chute/sweep.py --collect --out $C/sweep --Nr 0 20 100 300 600 --Nr-dry 100 300 600 \

@@ -11,6 +11,8 @@ C=results/campaign
 E=$C/sweepC4e4
 common="--set C=4e4 --set tangential_reduce=yes --set coulomb=strict --set seed=7241
   --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
+main_common="--set C=2e4 --set tangential_reduce=yes --set coulomb=strict --set seed=7241
+  --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
 mkdir -p $E
 # the frozen decks, the plugin and the kept runs: RESUME_SWEEP's SETUP.sh
 until [ -f $C/SETUP.done ]; do sleep 30; done
@@ -20,6 +22,13 @@ last=
 while points=$(/usr/bin/python3 doc/validation/campaign/b1_sweep.py --next --sweep sweepC4e4); do
   if [ "$points" = "$last" ]; then echo "RESUME_SWEEP_E: $points did not finish"; exit 1; fi
   last=$points
+  # G7: before its N_r = 600 (about 10 hours), this lane takes the main sweep's B2 reruns that can
+  # run now (N_r = 300's, 4 hours), so that the two lanes' work is about equal; the lock keeps
+  # RESUME_SWEEP's own B2 call from running the same rerun beside it. b1_sweep.py stops (exit 1)
+  # at the first main point whose first run has not finished.
+  case " $points " in *" 600 "*)
+    flock $C/b1_sweep.lock nice -n 10 /usr/bin/python3 doc/validation/campaign/b1_sweep.py $main_common || true ;;
+  esac
   nice -n 10 /usr/bin/python3 $C/chute-90f630b-prep76596ce-rainD/sweep.py --preset validation --parallel 1 --np 1 \
     $points --out $E --set min_blocks=40 --set max_blocks=120 $common
 done
