@@ -146,7 +146,25 @@ def main():
     check(verdicts(nan_err)["flow-rate maximum"] == "undecided", "an error that is nan: undecided ({})".format(
         verdicts(nan_err)["flow-rate maximum"]))
     trend_checks(check)
+    note_checks(check)
     return check.exit_status()
+
+
+def note_checks(check):
+    """The words for an `unbalanced` run follow the production test that fired (beyond 3 standard
+    errors): a rising flux, or friction below tan(angle), is speeding up."""
+    import sweep
+
+    def way(t, m):
+        return sweep.verdict_note(dict(steady="unbalanced", prod_trend_t=t, prod_mu_t=m)).split(" in production")[0]
+    # the S = 10 sweep's N_r = 300: only the flux trend fired, and it falls
+    check(way(-3.5, -0.8) == "slowing down", "a falling flux with friction within 3: slowing down ({})".format(
+        way(-3.5, -0.8)))
+    check(way(0.5, -3.7) == "still accelerating", "friction 3.7 below tan(angle): accelerating ({})".format(
+        way(0.5, -3.7)))
+    check(way(4.9, -3.7) == "still accelerating" and way(0.2, 3.5) == "slowing down",
+          "both tests the same way: accelerating; friction above tan(angle): slowing down")
+    check("disagree" in way(-4.0, -4.0), "a falling flux under a net downslope force: the note says they disagree")
 
 
 def trow(nr, coh, steady="yes", **values):
