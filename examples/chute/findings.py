@@ -264,22 +264,33 @@ def trends(rows, spread=None, planned=None):
                              "B6b's)".format(C3_MARGIN)]
         return name, verdict, lines
 
-    found.append(c3(combined("sigma rises, levels off, stays below 1", [
-        monotonic(coh, "sigma", +1.0, spread), curvature(coh, "sigma", -1.0, "levels off", spread), below_one])))
+    def planned_all_run(finding, series):
+        """A trend over a sweep with a planned N_r not run yet is undecided: that point is
+        unknown, not a run that failed the steady test; the verdict so far is kept as evidence."""
+        name, verdict, lines = finding
+        gone = ["N_r = {:g}".format(num(r, "Nr")) for r in series if r.get("steady") == "missing"]
+        if not gone:
+            return finding
+        return name, "undecided", lines + ["(so far {} over the N_r present; not run yet: {})".format(
+            verdict, ", ".join(gone))]
 
-    found.append(combined("n_pp falls", [monotonic(coh, "n_pp", -1.0, spread)]))
-    found.append(c3(combined("n_pl rises and levels off", [
-        monotonic(coh, "n_pl", +1.0, spread), curvature(coh, "n_pl", -1.0, "levels off", spread)])))
-    found.append(c3(combined("n_ll rises, faster at high N_r", [
-        monotonic(coh, "n_ll", +1.0, spread), curvature(coh, "n_ll", +1.0, "rises faster", spread)])))
+    found.append(planned_all_run(c3(combined("sigma rises, levels off, stays below 1", [
+        monotonic(coh, "sigma", +1.0, spread), curvature(coh, "sigma", -1.0, "levels off", spread), below_one])),
+        coh_all))
+
+    found.append(planned_all_run(combined("n_pp falls", [monotonic(coh, "n_pp", -1.0, spread)]), coh_all))
+    found.append(planned_all_run(c3(combined("n_pl rises and levels off", [
+        monotonic(coh, "n_pl", +1.0, spread), curvature(coh, "n_pl", -1.0, "levels off", spread)])), coh_all))
+    found.append(planned_all_run(c3(combined("n_ll rises, faster at high N_r", [
+        monotonic(coh, "n_ll", +1.0, spread), curvature(coh, "n_ll", +1.0, "rises faster", spread)])), coh_all))
     zp = combined("Z_p rises", [monotonic(coh, "Z_p", +1.0, spread)])
     if coh and math.isfinite(num(coh[-1], "S")):
         zp[2].append("Z_p at {}: {:.3g} of 4 S^2".format(label(coh[-1]), num(coh[-1], "Z_p") / (
             4 * num(coh[-1], "S") ** 2)))
-    found.append(zp)
+    found.append(planned_all_run(zp, coh_all))
 
-    found.append(combined("without cohesion: flux, thickness and bulk velocity rise", [
-        monotonic(dry, key, +1.0, spread) for key in ("Qflux_mix", "h", "dv_bulk")]))
+    found.append(planned_all_run(combined("without cohesion: flux, thickness and bulk velocity rise", [
+        monotonic(dry, key, +1.0, spread) for key in ("Qflux_mix", "h", "dv_bulk")]), dry_all))
     for name, series in (("cohesive", coh_all), ("dry", dry_all)):
         if left_out(series):
             found.append(("(not steady, left out of the {} trends)".format(name), "-", left_out(series)))

@@ -418,10 +418,13 @@ def verdict_note(r):
         t, m = r.get("prod_trend_t", float("nan")), r.get("prod_mu_t", float("nan"))
         # the tests that fired say which way: a rising flux, or friction below tan(angle)
         # (a net downslope force), is speeding up
-        ways = {v > 0 for v, fired in ((t, abs(t) > aggregate.PRODUCTION_LIMIT),
-                                       (-m, abs(m) > aggregate.PRODUCTION_LIMIT)) if fired}
-        way = {frozenset([True]): "still accelerating", frozenset([False]): "slowing down"}.get(
-            frozenset(ways), "unsteady (its flux trend and friction disagree)")
+        speeding = [x > 0 for x in (t, -m) if abs(x) > aggregate.PRODUCTION_LIMIT]
+        if speeding and all(speeding):
+            way = "still accelerating"
+        elif speeding and not any(speeding):
+            way = "slowing down"
+        else:
+            way = "unsteady (its flux trend and friction disagree)"
         return "{} in production (flux trend {:+.1f}, friction {:+.1f} standard errors from steady)".format(way, t, m)
     if v == "accelerating":
         return "still accelerating after {} blocks".format(r.get("flow_blocks"))

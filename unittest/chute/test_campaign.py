@@ -172,6 +172,18 @@ def harvesting(tmp):
     check(rc == 0 and len(rows) == 1 and float(rows[0]["Qflux_mix"]) == want["Qflux_mix"]
           and sorted(os.listdir(copy)) == sorted(kept_files), "harvest --collect: the published CSV has the run's "
           "Qflux_mix ({}), the kept copy is unchanged".format(rows[0]["Qflux_mix"] if rows else None))
+    # E2: amendment E's collect takes the main sweep's references that are kept; the dry ones
+    # not finished yet are named as not run, not a reason to refuse the table
+    e20 = os.path.join(ROOT, "doc", "validation", "runs", "sweepC4e4", "S10_Nr20_coh1")
+    shutil.copytree(e20, os.path.join(into, "sweepC4e4", "S10_Nr20_coh1"))
+    pub_e = os.path.join(tmp, "hc", "published_E")
+    p = subprocess.run([sys.executable, os.path.join(CAMPAIGN, "harvest.py"), "--into", into, "--collect", "sweepC4e4",
+                        "--Nr", "0", "20", "--Nr-dry", "100", "--publish", pub_e], capture_output=True, text=True)
+    rows = list(csv.DictReader(open(pub_e + ".csv"))) if os.path.exists(pub_e + ".csv") else []
+    check(p.returncode == 0 and sorted(float(r["Nr"]) for r in rows) == [0.0, 20.0]
+          and "not run or not finished: dry N_r = 100" in p.stdout,
+          "harvest --collect sweepC4e4: the kept N_r = 0 joins E's N_r = 20, dry 100 is named as not run "
+          "(rc {}, {} rows)".format(p.returncode, len(rows)))
     # a copy that leaves out what the analysis reads is refused, and nothing is left behind
     os.utime(os.path.join(run, "analysis.done"))
     saved = harvest.FILES

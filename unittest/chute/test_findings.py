@@ -267,6 +267,17 @@ def trend_checks(check):
     check(trend_verdicts(dries)[name] == "yes" and trend_verdicts(changed(dries, 2, h=3.5))[name] == "no",
           "the dry series rises; a thinner layer at N_r = 300 (-10 SE) breaks it")
     check(trend_verdicts(dries[:1])[name] == "undecided", "only N_r = 0: undecided")
+    # a planned N_r not run yet leaves every trend over its series undecided, with the verdict so far
+    def with_plan(rows, cohesive, dry_nr):
+        return {n: (v, lines) for n, v, lines in findings.trends(rows, None, {"cohesive": cohesive, "dry": dry_nr})}
+    part = dict(with_plan(study, [0, 20, 100, 300, 600, 1000], []), **{name: with_plan(dries, [], [100, 300, 600, 1000])[name]})
+    check(all(part[n][0] == "undecided" and any("so far yes" in l and "N_r = 1000" in l for l in part[n][1])
+              for n in ("sigma rises, levels off, stays below 1", "n_pp falls", "Z_p rises", name)),
+          "a planned N_r = 1000 not run: the trends are undecided, 'so far yes' kept ({})".format(
+              {n: v for n, (v, _) in part.items()}))
+    complete = dict(with_plan(study, [0, 20, 100, 300, 600], []), **{name: with_plan(dries, [], [100, 300, 600])[name]})
+    check(complete["sigma rises, levels off, stays below 1"][0] == "yes" and complete[name][0] == "yes",
+          "every planned N_r run: the trends are judged")
 
 
 

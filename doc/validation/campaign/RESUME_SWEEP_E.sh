@@ -9,10 +9,11 @@
 set -e
 C=results/campaign
 E=$C/sweepC4e4
-common="--set C=4e4 --set tangential_reduce=yes --set coulomb=strict --set seed=7241
+# the same settings as the main sweep's but C (E1)
+shared="--set tangential_reduce=yes --set coulomb=strict --set seed=7241
   --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
-main_common="--set C=2e4 --set tangential_reduce=yes --set coulomb=strict --set seed=7241
-  --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
+common="--set C=4e4 $shared"
+main_common="--set C=2e4 $shared"
 mkdir -p $E
 # the frozen decks, the plugin and the kept runs: RESUME_SWEEP's SETUP.sh
 until [ -f $C/SETUP.done ]; do sleep 30; done

@@ -19,8 +19,8 @@ back into results/campaign/ where that has no run of that name, and had
 none moved aside for a rerun before the call.
 --collect runs examples/chute/sweep.py --collect with SWEEP_PY_ARGS (--spread,
 --publish) on a temporary copy of runs/SWEEP (for amendment E's sweep with
-the main sweep's N_r = 0 and dry runs, E2), so that the kept copies stay
-as they are: the command that makes a sweep's published table.
+the main sweep's N_r = 0 and dry runs, E2, those that are kept), so that the
+kept copies stay as they are: the command that makes a sweep's published table.
 """
 import argparse
 import glob
@@ -98,7 +98,12 @@ def collect(into, sweep, sweep_args):
     if sweep in SECOND_SWEEPS:
         S = SECOND_SWEEPS[sweep]["S"]
         main_sweep = os.path.join(into, SCALES[S]["sweep"])
-        runs += [os.path.join(main_sweep, run_name(S, n, 0 if n else 1)) for n in (0,) + SCALES[S]["dry"]]
+        references = [os.path.join(main_sweep, run_name(S, n, 0 if n else 1)) for n in (0,) + SCALES[S]["dry"]]
+        for run in references:
+            # a reference the main sweep has not finished yet: sweep.py names it as not run
+            if not os.path.exists(os.path.join(run, "analysis.done")):
+                print("harvest.py: {} is not kept yet; left out".format(run))
+        runs += [run for run in references if os.path.exists(os.path.join(run, "analysis.done"))]
     with tempfile.TemporaryDirectory() as tmp:
         for run in runs:
             if not os.path.exists(os.path.join(run, "analysis.done")):
