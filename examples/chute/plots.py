@@ -211,12 +211,25 @@ def finish(plt, fig, ax, title, path):
     return path
 
 
+def steady_curves(results):
+    """(row, legend label) for each run's block means, the cohesive series first;
+    the run without lubricant starts both series but is one curve."""
+    curves, seen = [], set()
+    for r in sorted(results, key=lambda r: (-r["cohesion"], r["Nr"])):
+        if r["run"] in seen:
+            continue
+        seen.add(r["run"])
+        what = SERIES[r["cohesion"]]["label"] if r["Nr"] else "no lubricant"
+        curves.append((r, r"$N_r$ = {:g}, {} ({})".format(r["Nr"], what, r.get("steady", "?"))))
+    return curves
+
+
 def steady_plots(plt, outdir, results, title):
     """Block means of the flow before production: KE, h, bulk flux, mu."""
     fig, axes = plt.subplots(2, 2, figsize=(9, 6), sharex=True)
     cmap = plt.get_cmap("viridis")
-    rows = sorted(results, key=lambda r: (-r["cohesion"], r["Nr"]))
-    for k, r in enumerate(rows):
+    curves = steady_curves(results)
+    for k, (r, legend) in enumerate(curves):
         path = os.path.join(outdir, r["run"], "steady.txt")
         if not os.path.exists(path):
             continue
@@ -227,8 +240,7 @@ def steady_plots(plt, outdir, results, title):
             continue
         col = {n: i for i, n in enumerate(names)}
         st = SERIES[r["cohesion"]]
-        kw = dict(color=cmap(k / max(len(rows) - 1, 1)), ls=st["ls"], marker=".",
-                  label=r"$N_r$ = {:g}, {} ({})".format(r["Nr"], st["label"], r.get("steady", "?")))
+        kw = dict(color=cmap(k / max(len(curves) - 1, 1)), ls=st["ls"], marker=".", label=legend)
         for ax, key, label in zip(axes.flat, ("ke", "h", "q_bulk", "mu"),
                                   ("kinetic energy", r"$h$ estimate $/\ d_p$",
                                    r"bulk flux $/\ d_p\sqrt{g d_p}$", r"$|\Sigma P_{xz}|/\Sigma P_{zz}$")):

@@ -147,7 +147,20 @@ def main():
         verdicts(nan_err)["flow-rate maximum"]))
     trend_checks(check)
     note_checks(check)
+    legend_checks(check)
     return check.exit_status()
+
+
+def legend_checks(check):
+    """The steady-state plot has one curve per run: the run without lubricant, which a
+    collect puts in both series (once as the dry series' start), is drawn once."""
+    import plots
+    n0 = dict(run="S10_Nr0_coh1", Nr=0.0, cohesion=1, steady="yes")
+    rows = [dict(run="S10_Nr100_coh0", Nr=100.0, cohesion=0, steady="yes"), dict(n0, cohesion=0), n0,
+            dict(run="S10_Nr100_coh1", Nr=100.0, cohesion=1, steady="unbalanced")]
+    labels = [label for _, label in plots.steady_curves(rows)]
+    check(labels == ["$N_r$ = 0, no lubricant (yes)", "$N_r$ = 100, with cohesion (unbalanced)",
+                     "$N_r$ = 100, no cohesion (yes)"], "steady-state plot: one curve per run ({})".format(labels))
 
 
 def note_checks(check):
