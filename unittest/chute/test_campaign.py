@@ -3,10 +3,13 @@
 run directories: which decks a run flowed with, whether it felt amendment D's
 drag, the rain brake B of amendment D2 against the formula worked by hand,
 the sweep's completion tests (amendment B2), the argument parsing of
-layout.py, and harvest.py (amendment G) on a finished run kept in git. These scripts decide which campaign runs stand and which run again."""
+layout.py, harvest.py (amendment G) on a finished run kept in git, and the published S = 10
+tables against the kept runs. These scripts decide which campaign runs stand and which run again."""
 import json
 import math
 import os
+import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -291,6 +294,31 @@ def after_a_new_machine(tmp):
               p.stdout.strip().splitlines()[-1:]))
 
 
+def published(tmp):
+    """The S = 10 tables that doc/validation.md shows are what its command makes from the
+    runs kept in git (main's sweep; amendment E's with --collect sweepC4e4): a point
+    harvested without publishing again, or a change of the rules' code, fails here."""
+    with open(os.path.join(ROOT, "doc", "validation.md")) as f:
+        text = f.read()
+    block = re.search(r"```\n(doc/validation/campaign/harvest\.py --collect sweep .*?)\n```", text, re.S)
+    check(block is not None, "validation.md shows the command that publishes sweep_S10")
+    if block is None:
+        return
+    argv = shlex.split(block.group(1).replace("\\\n", " "))[1:]
+    dest = argv[argv.index("--publish") + 1]
+    for sweep, target in (("sweep", dest), ("sweepC4e4", dest + "_C4e4")):
+        args = list(argv)
+        args[args.index("--collect") + 1] = sweep
+        out = os.path.join(tmp, "published_" + sweep)
+        args[args.index("--publish") + 1] = out
+        p = subprocess.run([sys.executable, os.path.join(CAMPAIGN, "harvest.py")] + args, capture_output=True,
+                           text=True, cwd=ROOT)
+        same = [open(out + ext).read() == open(os.path.join(ROOT, target + ext)).read()
+                if os.path.exists(out + ext) else False for ext in (".csv", ".md")]
+        check(p.returncode == 0 and all(same), "{}.csv and .md are what validation.md's command makes from "
+              "doc/validation/runs/{} (rc {}, same {})".format(target, sweep, p.returncode, same))
+
+
 def parsing():
     argv = ["--S", "5", "--set", "C=2e4"]
     check(layout.scale(argv) == "5" and argv == ["--set", "C=2e4"], "layout.scale takes --S 5 out of argv")
@@ -310,6 +338,7 @@ def main():
         completion(tmp)
         harvesting(tmp)
         after_a_new_machine(tmp)
+        published(tmp)
     parsing()
     print("{} failed".format(len(failures)) if failures else "all campaign helper checks passed")
     return 1 if failures else 0
