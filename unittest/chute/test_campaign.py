@@ -5,6 +5,7 @@ drag, the rain brake B of amendment D2 against the formula worked by hand,
 the sweep's completion tests (amendment B2), the argument parsing of
 layout.py, harvest.py (amendment G) on a finished run kept in git, and the published S = 10
 tables against the kept runs. These scripts decide which campaign runs stand and which run again."""
+import csv
 import json
 import math
 import os
@@ -24,6 +25,7 @@ import aggregate  # noqa: E402
 import harvest  # noqa: E402
 import layout  # noqa: E402
 import rain_check  # noqa: E402
+import sweep_table  # noqa: E402
 
 failures = []
 
@@ -317,6 +319,10 @@ def published(tmp):
                 if os.path.exists(out + ext) else False for ext in (".csv", ".md")]
         check(p.returncode == 0 and all(same), "{}.csv and .md are what validation.md's command makes from "
               "doc/validation/runs/{} (rc {}, same {})".format(target, sweep, p.returncode, same))
+        # and validation.md's own table of that sweep is sweep_table.py's from the CSV
+        with open(os.path.join(ROOT, target + ".csv")) as f:
+            table = "\n".join(sweep_table.lines(list(csv.DictReader(f)), references=sweep == "sweep"))
+        check(table in text, "validation.md's table of {} is sweep_table.py's from {}.csv".format(sweep, target))
 
 
 def parsing():
