@@ -294,6 +294,25 @@ def after_a_new_machine(tmp):
     check(p.returncode == 1 and p.stdout.strip().splitlines()[-1] == "b1_sweep.py: S10_Nr20_coh1 has not finished",
           "b1_sweep: the reruns before the first unfinished point, then exit 1 there ({})".format(
               p.stdout.strip().splitlines()[-1:]))
+    # the rerun's blocks by verdict, from where the first run's production began (start): B2 for
+    # `unbalanced` (min_blocks start + 20, at least 80, max_blocks 40 more), H for `accelerating`
+    # (min_blocks start + 20, max_blocks 360), none for a steady point; --all-done waits for both
+    start = int(aggregate.analyze(os.path.join(new2, "sweep", "S10_Nr0_coh1"))["flow_blocks"])
+    lo = max(start + 20, 80)
+    for verdict, want in (("unbalanced", (lo, lo + 40)), ("accelerating", (start + 20, 360)), ("yes", None)):
+        p = subprocess.run([sys.executable, "-c", code.replace("steady='unbalanced'", "steady={!r}".format(verdict))],
+                           capture_output=True, text=True)
+        line = "b1_sweep.py: S10_Nr0_coh1 ({}) again from block {}, min_blocks {}, max_blocks {}".format(
+            verdict, start, *want) if want else None
+        check((line in p.stdout.splitlines()) if want else "again from block" not in p.stdout,
+              "b1_sweep: a point that ends `{}` is {}".format(verdict, "rerun with min_blocks {}, max_blocks {}".format(
+                  *want) if want else "not rerun") + " ({})".format(p.stdout.strip().splitlines()[:2]))
+        done = subprocess.run([sys.executable, "-c", code.replace("steady='unbalanced'", "steady={!r}".format(
+            verdict)).replace("'--dry-run', ", "'--all-done', ")], capture_output=True, text=True)
+        waiting = done.stdout.strip().split("not complete: ")[-1].split(", ")
+        check(done.returncode == 1 and ("S10_Nr0_coh1" in waiting) == bool(want),
+              "b1_sweep --all-done: {} ({})".format("waits for the rerun of a point that ends `{}`".format(verdict) if want else
+                                                    "a steady point needs no rerun", done.stdout.strip()))
 
 
 def published(tmp):

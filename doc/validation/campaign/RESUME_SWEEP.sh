@@ -25,6 +25,10 @@ done
 # amendment B2's reruns of unbalanced points, from where their production began (B4); the lock
 # waits for RESUME_SWEEP_E if it runs one of them (G7)
 flock $C/b1_sweep.lock /usr/bin/python3 doc/validation/campaign/b1_sweep.py $common
+# amendment H3: then the reruns of amendment E's points that can run now (its N_r = 300's,
+# while RESUME_SWEEP_E runs its N_r = 600); exit 1 at E's first point not finished
+flock $C/b1_sweepC4e4.lock /usr/bin/python3 doc/validation/campaign/b1_sweep.py --sweep sweepC4e4 \
+  $(echo "$common" | sed 's/C=2e4/C=4e4/') || true
 # the verdicts of main's aggregate.py (amendment A1) and the findings of the sweep rules,
 # with the realization spreads of amendments B6b and C (doc/validation/campaign/ensemble.py)
 /usr/bin/python3 examples/chute/sweep.py --collect --out $C/sweep --Nr 0 20 100 300 600 --Nr-dry 100 300 600 \

@@ -33,8 +33,9 @@ while points=$(/usr/bin/python3 doc/validation/campaign/b1_sweep.py --next --swe
   nice -n 10 /usr/bin/python3 $C/chute-90f630b-prep76596ce-rainD/sweep.py --preset validation --parallel 1 --np 1 \
     $points --out $E --set min_blocks=40 --set max_blocks=120 $common
 done
-# B2's reruns of unbalanced points, from where their production began (B4)
-/usr/bin/python3 doc/validation/campaign/b1_sweep.py --sweep sweepC4e4 $common
+# B2's reruns of unbalanced points and H's of accelerating ones, from where their production
+# began (B4); the lock waits for RESUME_SWEEP if it runs one of them (H3)
+flock $C/b1_sweepC4e4.lock /usr/bin/python3 doc/validation/campaign/b1_sweep.py --sweep sweepC4e4 $common
 # the findings need N_r = 0 and the dry points: the main sweep's run directories (E2)
 for p in S10_Nr0_coh1 S10_Nr100_coh0 S10_Nr300_coh0 S10_Nr600_coh0; do ln -sfn ../sweep/$p $E/$p; done
 /usr/bin/python3 examples/chute/sweep.py --collect --out $E --Nr 0 20 100 300 600 --Nr-dry 100 300 600 \

@@ -3,8 +3,10 @@
 ended and every point is finished, each point that main's aggregate.py finds
 `unbalanced` is moved to results/campaign/superseded/sweep-first/ and run
 once more from where its production began (b1_continue.py), with min_blocks
-20 blocks after that start (at least 80) and max_blocks 40 more. Prints what
-it does; --dry-run only prints. Rerun to resume.
+20 blocks after that start (at least 80) and max_blocks 40 more. By
+amendment H a point that ends `accelerating` is continued the same way, with
+min_blocks 20 after that start and max_blocks 360. A rerun's result is final.
+Prints what it does; --dry-run only prints. Rerun to resume.
 
     doc/validation/campaign/b1_sweep.py [--dry-run] [--campaign DIR] [--sweep NAME] SWEEP_ARGS...
     doc/validation/campaign/b1_sweep.py --first-pass-done [--campaign DIR] [--S 5 | --sweep NAME]
@@ -16,7 +18,7 @@ it does; --dry-run only prints. Rerun to resume.
 sweep or moved aside for its rerun), 1 before: then the sweep's own call must
 not run again, since it refuses a directory that a rerun's min_blocks changed.
 --all-done exits 0 once the sweep is complete: every point finished, and
-every point that was `unbalanced` rerun to its end; 1 before.
+every point that was `unbalanced` or `accelerating` rerun to its end; 1 before.
 --unfinished prints the sweep.py options that name the points whose first
 run has not finished (--Nr ... --Nr-dry ... --cohesion ...), and exits 1
 if there are none: the sweep's call runs only those, since the frozen
@@ -45,6 +47,18 @@ sys.path.insert(0, os.path.join(ROOT, "examples", "chute"))
 import aggregate  # noqa: E402
 from layout import SCALES, SECOND_SWEEPS, run_name, run_sweep_point, scale, second_sweep  # noqa: E402
 import rain_check  # noqa: E402
+
+
+def rerun_blocks(verdict, start):
+    """(min_blocks, max_blocks) of a point's one rerun from block START, where its
+    production began, or None if its verdict needs none: B2 for `unbalanced`, H for
+    `accelerating` (it had B2's 120 blocks and gets F1's 360)."""
+    if verdict == "unbalanced":
+        lo = max(int(start) + 20, 80)
+        return lo, lo + 40
+    if verdict == "accelerating":
+        return int(start) + 20, 360
+    return None
 
 
 def points(S, spec):
@@ -99,7 +113,7 @@ def main(argv):
         for p in points(S, spec):
             run = os.path.join(sweep, p)
             if not os.path.exists(os.path.join(run, "analysis.done")) or (
-                    not os.path.isdir(os.path.join(first_dir, p)) and aggregate.analyze(run)["steady"] == "unbalanced"):
+                    not os.path.isdir(os.path.join(first_dir, p)) and rerun_blocks(aggregate.analyze(run)["steady"], 0)):
                 waiting.append(p)
         print("b1_sweep.py: " + ("{} is complete".format(sweep) if not waiting else
                                  "not complete: " + ", ".join(waiting)))
@@ -111,28 +125,29 @@ def main(argv):
         if os.path.isdir(first):
             if os.path.exists(os.path.join(run, "analysis.done")):
                 continue    # rerun finished (the frozen sweep.py would prepare a restored one again)
-            start = aggregate.analyze(first)["flow_blocks"]
+            result = aggregate.analyze(first)
         else:
             if not os.path.exists(os.path.join(run, "analysis.done")):
                 print("b1_sweep.py: {} has not finished".format(point))
                 return 1
             result = aggregate.analyze(run)
             print("b1_sweep.py: {}: {}".format(point, result["steady"]))
-            if result["steady"] != "unbalanced":
+            if not rerun_blocks(result["steady"], 0):
                 continue
-            start = result["flow_blocks"]
             if not dry:
                 os.makedirs(first_dir, exist_ok=True)
                 os.rename(run, first)
         # the decks the first run flowed with (amendment D's points have D1's)
         decks = rain_check.decks_of(first if os.path.isdir(first) else run).rstrip("/") or os.path.join(
             campaign, "chute-90f630b-prep76596ce")
-        lo = max(int(start) + 20, 80)
+        start = result["flow_blocks"]
+        lo, hi = rerun_blocks(result["steady"], start)
         nr, coh = point.split("_")[1][2:], point.split("coh")[1]
         cmd = [sys.executable, os.path.join(decks, "sweep.py"), "--preset", "validation", "--np", "1", "--Nr", nr,
                "--cohesion", coh, "--out", sweep] + sweep_args + [
-                   "--set", "min_blocks={}".format(lo), "--set", "max_blocks={}".format(lo + 40)]
-        print("b1_sweep.py: {} again from block {}, min_blocks {}, max_blocks {}".format(point, start, lo, lo + 40))
+                   "--set", "min_blocks={}".format(lo), "--set", "max_blocks={}".format(hi)]
+        print("b1_sweep.py: {} ({}) again from block {}, min_blocks {}, max_blocks {}".format(
+            point, result["steady"], start, lo, hi))
         restored = not os.path.exists(os.path.join(first if os.path.isdir(first) else run, "production.restart"))
         if restored:
             print("b1_sweep.py: {} has no restart files (restored from git): again from its preparation".format(point))
