@@ -8,8 +8,9 @@
 set -e
 C=results/campaign
 sh doc/validation/campaign/SETUP.sh
-common="--set C=2e4 --set tangential_reduce=yes --set coulomb=strict --set seed=7241
+shared="--set tangential_reduce=yes --set coulomb=strict --set seed=7241
   --plugin $PWD/$C/granlubeplugin-30a9684.so --lmp $PWD/build/lmp --table $PWD/potentials/paper_table2.sjkr"
+common="--set C=2e4 $shared"
 # the points whose first run has not finished (N_r = 0, 20, 100, 300, 600, dry 100, 300, 600
 # at first; G4: a run restored from git is finished, and the frozen sweep.py would prepare it
 # again), the cheapest first, one at a time (G5: on a machine that may not outlive the session,
@@ -28,7 +29,7 @@ flock $C/b1_sweep.lock /usr/bin/python3 doc/validation/campaign/b1_sweep.py $com
 # amendment H3: then the reruns of amendment E's points that can run now (its N_r = 300's,
 # while RESUME_SWEEP_E runs its N_r = 600); exit 1 at E's first point not finished
 flock $C/b1_sweepC4e4.lock /usr/bin/python3 doc/validation/campaign/b1_sweep.py --sweep sweepC4e4 \
-  $(echo "$common" | sed 's/C=2e4/C=4e4/') || true
+  --set C=4e4 $shared || true
 # the verdicts of main's aggregate.py (amendment A1) and the findings of the sweep rules,
 # with the realization spreads of amendments B6b and C (doc/validation/campaign/ensemble.py)
 /usr/bin/python3 examples/chute/sweep.py --collect --out $C/sweep --Nr 0 20 100 300 600 --Nr-dry 100 300 600 \

@@ -49,16 +49,14 @@ from layout import SCALES, SECOND_SWEEPS, run_name, run_sweep_point, scale, seco
 import rain_check  # noqa: E402
 
 
-def rerun_blocks(verdict, start):
-    """(min_blocks, max_blocks) of a point's one rerun from block START, where its
-    production began, or None if its verdict needs none: B2 for `unbalanced`, H for
-    `accelerating` (it had B2's 120 blocks and gets F1's 360)."""
-    if verdict == "unbalanced":
-        lo = max(int(start) + 20, 80)
-        return lo, lo + 40
-    if verdict == "accelerating":
-        return int(start) + 20, 360
-    return None
+def b2_blocks(start):
+    lo = max(start + 20, 80)
+    return lo, lo + 40
+
+
+# the verdicts that get one rerun from the block where production began: (min_blocks, max_blocks)
+# of B2 for `unbalanced`, of H for `accelerating` (it had B2's 120 blocks and gets F1's 360)
+RERUN_BLOCKS = {"unbalanced": b2_blocks, "accelerating": lambda start: (start + 20, 360)}
 
 
 def points(S, spec):
@@ -113,7 +111,7 @@ def main(argv):
         for p in points(S, spec):
             run = os.path.join(sweep, p)
             if not os.path.exists(os.path.join(run, "analysis.done")) or (
-                    not os.path.isdir(os.path.join(first_dir, p)) and rerun_blocks(aggregate.analyze(run)["steady"], 0)):
+                    not os.path.isdir(os.path.join(first_dir, p)) and aggregate.analyze(run)["steady"] in RERUN_BLOCKS):
                 waiting.append(p)
         print("b1_sweep.py: " + ("{} is complete".format(sweep) if not waiting else
                                  "not complete: " + ", ".join(waiting)))
@@ -132,7 +130,7 @@ def main(argv):
                 return 1
             result = aggregate.analyze(run)
             print("b1_sweep.py: {}: {}".format(point, result["steady"]))
-            if not rerun_blocks(result["steady"], 0):
+            if result["steady"] not in RERUN_BLOCKS:
                 continue
             if not dry:
                 os.makedirs(first_dir, exist_ok=True)
@@ -141,7 +139,7 @@ def main(argv):
         decks = rain_check.decks_of(first if os.path.isdir(first) else run).rstrip("/") or os.path.join(
             campaign, "chute-90f630b-prep76596ce")
         start = result["flow_blocks"]
-        lo, hi = rerun_blocks(result["steady"], start)
+        lo, hi = RERUN_BLOCKS[result["steady"]](int(start))
         nr, coh = point.split("_")[1][2:], point.split("coh")[1]
         cmd = [sys.executable, os.path.join(decks, "sweep.py"), "--preset", "validation", "--np", "1", "--Nr", nr,
                "--cohesion", coh, "--out", sweep] + sweep_args + [
