@@ -140,6 +140,10 @@ def completion(tmp):
     check(p.returncode == 2, "b1_sweep --sweep sweepC4e4 with --S 5 is refused (an S = 10 sweep)")
 
 
+WINDOW_REPORT = ("in.flow: window of 4 blocks to block 44: flux trend 0.01 +- 0.02 per block, "
+                 "mu 0.44 (tan 24 = 0.4452 +- 0.025), bulk speed 1.5")
+
+
 def harvesting(tmp):
     """A finished run, with a restart file, a dump and a full sweep.log, harvested:
     the copy has neither, keeps the hours, and analyses as the run does."""
@@ -150,7 +154,7 @@ def harvesting(tmp):
     os.makedirs(os.path.join(run, "dump"))
     with open(os.path.join(run, "sweep.log"), "a") as f:
         f.write("Loop time of 2.5 on 1 procs for 10 steps with 125 atoms\n\n50.0% CPU use with 1 MPI tasks\n"
-                "Step Temp\n 0 1.0\n")
+                "Step Temp\n 0 1.0\n" + WINDOW_REPORT + "\n")
     into = os.path.join(tmp, "hc", "runs")
     harvest.main(["--campaign", os.path.join(tmp, "hc"), "--into", into, "sweep"])
     copy = os.path.join(into, "sweep", "S10_Nr0_coh1")
@@ -161,7 +165,8 @@ def harvesting(tmp):
           "harvest: sweep.log's loop times kept ({:.4f} wall h, {:.4f} core h)".format(*hours))
     with open(os.path.join(copy, "sweep.log")) as f:
         lines = f.read().splitlines()
-    check("Step Temp" not in lines and len(lines) < 300, "harvest: sweep.log has the command, loop and CPU lines only")
+    check("Step Temp" not in lines and len(lines) < 300, "harvest: sweep.log has no thermo output")
+    check(WINDOW_REPORT in lines, "harvest: sweep.log keeps the deck's window-test report")
     check(rain_check.decks_of(copy) == rain_check.decks_of(run) and rain_check.decks_of(copy).endswith("-rainD"),
           "harvest: the copy's sweep.log names the decks ({})".format(rain_check.decks_of(copy)))
     want, got = aggregate.analyze(run), harvest.analyze_copy(copy)

@@ -3,8 +3,10 @@
 tree, so that a finished point outlives the machine it ran on (amendment G):
 from results/campaign/<sweep>/ and superseded/<sweep>-first/ into
 doc/validation/runs/<sweep>/ and runs/<sweep>-first/. Restart files and dumps
-stay behind; sweep.log keeps only the LAMMPS command lines (the decks) and
-the loop-time and CPU-use lines (the wall and core hours); the snapshots are saved in 64 colours. Each
+stay behind; sweep.log keeps only the LAMMPS command lines (the decks),
+the decks' own report lines (`in.flow: ...`: each block, window test and
+the production, which validation.md quotes) and the loop-time and CPU-use
+lines (the wall and core hours); the snapshots are saved in 64 colours. Each
 copy is analysed again and must give the run's own row, or it is removed.
 
     doc/validation/campaign/harvest.py [--campaign DIR] [--into DIR] SWEEP...
@@ -25,6 +27,7 @@ kept copies stay as they are: the command that makes a sweep's published table.
 import argparse
 import glob
 import math
+import re
 import os
 import shutil
 import subprocess
@@ -38,6 +41,8 @@ import aggregate  # noqa: E402
 sys.path.insert(0, HERE)
 from layout import SCALES, SECOND_SWEEPS, run_name  # noqa: E402
 
+# what a deck prints of itself (in.prepare, in.flow, ...), as opposed to LAMMPS' thermo output
+DECK_REPORT = re.compile(r"in\.\w+: ")
 FILES = ("params.json", "flow.state", "system.txt", "profile_mix.txt", "profile_bulk.txt", "profile_lube.txt",
          "global.txt", "steady.txt", "sigma_histo.txt")
 SNAPSHOTS = ("snapshot.png", "snapshot_vx.png")
@@ -67,10 +72,11 @@ def harvest_run(run, dest):
         shutil.copy2(path, os.path.join(tmp, "stress"))
     with open(os.path.join(run, "sweep.log"), errors="replace") as src, \
             open(os.path.join(tmp, "sweep.log"), "w") as out:
-        out.write("# the LAMMPS command, loop-time and CPU-use lines of the run's sweep.log (harvest.py)\n")
+        out.write("# the LAMMPS command, deck report, loop-time and CPU-use lines of the run's sweep.log (harvest.py)\n")
         for line in src:
-            # the command lines name the decks (rain_check.decks_of), the others give the hours
-            if aggregate.LOOP_TIME.match(line) or aggregate.CPU_USE.match(line) or (
+            # the command lines name the decks (rain_check.decks_of), the reports say what the
+            # steady test saw, the others give the hours
+            if aggregate.LOOP_TIME.match(line) or aggregate.CPU_USE.match(line) or DECK_REPORT.match(line) or (
                     line.startswith("# ") and " -in " in line):
                 out.write(line)
     for name in SNAPSHOTS:
