@@ -66,10 +66,11 @@ def same_rows(a, b):
     return True, ""
 
 
-def lammps_groups(out):
+def lammps_groups(out, started_only=False):
     """Process groups of the LAMMPS runs working in out, read from /proc (fast
     enough to poll). The driver starts each run (lmp, or the launcher with its
-    ranks) in a session of its own, so the group holds all of it."""
+    ranks) in a session of its own, so the group holds all of it. started_only:
+    only runs whose -log file exists, i.e. past MPI_Init (LAMMPS opens it first)."""
     groups = set()
     for entry in os.listdir("/proc"):
         if not entry.isdigit():
@@ -78,7 +79,9 @@ def lammps_groups(out):
             argv = open("/proc/{}/cmdline".format(entry), "rb").read().split(b"\0")
             if argv and os.path.basename(argv[0]).startswith(b"lmp") and any(
                     (out + "/").encode() in a for a in argv):
-                groups.add(os.getpgid(int(entry)))
+                log = argv[argv.index(b"-log") + 1] if b"-log" in argv[:-1] else None
+                if not started_only or log is None or os.path.exists(log):
+                    groups.add(os.getpgid(int(entry)))
         except (OSError, ProcessLookupError):
             continue
     return groups
@@ -106,11 +109,14 @@ def group_states(pgids):
 
 
 def freeze(out, timeout=30):
-    """Stop every LAMMPS run of out (its whole process group, so that a shell
-    command it runs stops too) and return the groups once every member is
+    """Stop every started LAMMPS run of out (its whole process group, so that a
+    shell command it runs stops too) and return the groups once every member is
     stopped, with no new run started meanwhile; [] if there is none, None if
-    a run exited while being stopped."""
-    pgids = lammps_groups(out)
+    a run exited while being stopped. A run still in MPI_Init is left alone:
+    Open MPI's singleton start-up, stopped and continued every few ms, hung
+    in a pipe read about once in 300 starts here (a silent CTest timeout),
+    and nothing of a stage happens before LAMMPS has opened its log."""
+    pgids = lammps_groups(out, started_only=True)
     for pgid in pgids:
         try:
             os.killpg(pgid, signal.SIGSTOP)
@@ -123,7 +129,7 @@ def freeze(out, timeout=30):
             thaw(pgids)
             return None
         if all(st == "T" for st in states.values()):
-            if lammps_groups(out) != pgids:     # a run started in the meantime
+            if lammps_groups(out, started_only=True) != pgids:     # a run started in the meantime
                 thaw(pgids)
                 return None
             return sorted(pgids)
@@ -208,6 +214,27 @@ def run_sweep(cmd, timeout=600):
     return subprocess.CompletedProcess(cmd, proc.returncode, out, err)
 
 
+def finish(proc, out, timeout=600):
+    """proc.communicate() of a sweep.py from start(), at most timeout seconds:
+    one that hangs is killed with its LAMMPS runs and is a FAIL line with the
+    states of those processes and what it printed, not a silent CTest timeout."""
+    try:
+        return proc.communicate(timeout=timeout)[0]
+    except subprocess.TimeoutExpired:
+        groups = lammps_alive(out)
+        states = {pid: st + " " + open("/proc/{}/wchan".format(pid)).read()
+                  for pid, st in group_states(groups).items()}
+        for pgid in groups + [proc.pid]:
+            try:
+                os.killpg(pgid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        text = proc.communicate()[0]
+        check(False, "sweep.py in {} ended within {} s; its LAMMPS (pid: state, wait): {}; its output:\n{}".format(
+            out, timeout, states, text[-3000:]))
+        return text
+
+
 def wait_for(proc, cond, timeout=120):
     t0 = time.time()
     while not cond():
@@ -262,7 +289,7 @@ def main(build):
             hit = stopped is not None
             if hit:
                 break
-            text = proc.communicate()[0]
+            text = finish(proc, out)
             print("     (missed the {} window, attempt {})".format(stage, attempt + 1), flush=True)
             if attempt < 2:
                 shutil.rmtree(out, ignore_errors=True)
@@ -271,7 +298,7 @@ def main(build):
             proc.send_signal(signal.SIGTERM)
             forwarded = signal_reached(stopped, signal.SIGTERM)
             thaw(stopped)
-            text = proc.communicate()[0]
+            text = finish(proc, out)
         left = lammps_alive(out)
         check(hit and forwarded and proc.returncode == 128 + signal.SIGTERM and not left
               and not finished(rundir),
@@ -293,7 +320,7 @@ def main(build):
     hit = stopped is not None
     if hit:
         os.killpg(proc.pid, signal.SIGKILL)   # no chance to clean up
-    proc.wait()
+    finish(proc, out)
     # the parent-death signal: SIGTERM is pending in the stopped LAMMPS once the
     # driver is gone (without it, LAMMPS would run on until its next write into
     # the closed pipe)
@@ -327,11 +354,11 @@ def main(build):
     check(p.returncode == 0 and "prepared in" not in p.stdout, "--Nr 4.0 reuses the run made with --Nr 4")
     out = os.path.join(base, "two-drivers")
     first = start(sweep(out))
-    hit = wait_for(first, lambda: lammps_alive(out))
+    hit = wait_for(first, lambda: lammps_groups(out, started_only=True))
     stopped = freeze(out)
     p = run_sweep(sweep(out))
     thaw(stopped)
-    first.communicate()
+    finish(first, out)
     check(hit and p.returncode == 1 and "another sweep.py" in p.stdout and first.returncode == 0,
           "a second sweep.py in a directory in use is refused (exit {}), the first finishes".format(p.returncode))
 
@@ -349,7 +376,7 @@ def main(build):
             proc.send_signal(signal.SIGINT)
         forwarded = hit and signal_reached(stopped, signal.SIGINT)
         thaw(stopped or [])
-        proc.communicate()
+        finish(proc, out)
         second = os.path.join(out, "S5_Nr0_coh1", "prepared.restart")
         check(hit and forwarded and proc.returncode == 130 and not os.path.exists(second)
               and not lammps_alive(out),
