@@ -113,9 +113,10 @@ def freeze(out, timeout=30):
     shell command it runs stops too) and return the groups once every member is
     stopped, with no new run started meanwhile; [] if there is none, None if
     a run exited while being stopped. A run still in MPI_Init is left alone:
-    Open MPI's singleton start-up, stopped and continued every few ms, hung
-    in a pipe read about once in 300 starts here (a silent CTest timeout),
-    and nothing of a stage happens before LAMMPS has opened its log."""
+    its singleton orted, stopped with the group, can then leave it (setsid),
+    miss the group's SIGCONT and stay stopped, and lmp waits forever for its
+    URI on a pipe (2 in 700 starts here: a silent CTest timeout). Nothing of a
+    stage happens before LAMMPS has opened its log."""
     pgids = lammps_groups(out, started_only=True)
     for pgid in pgids:
         try:
