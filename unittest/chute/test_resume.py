@@ -195,45 +195,45 @@ def wait_gone(out, timeout=30):
     return not lammps_alive(out)
 
 
-def start(cmd):
-    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                            start_new_session=True)
+def start(cmd, merge_stderr=True):
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT if merge_stderr else subprocess.PIPE,
+                            text=True, start_new_session=True)
 
 
-def run_sweep(cmd, timeout=600):
-    """subprocess.run of a sweep.py command, output captured; one that has not
-    ended after timeout seconds (the test preset's run takes seconds) is a
-    FAIL line with what it printed, not a silent CTest timeout."""
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+def wait_channel(pid):
+    """The kernel function pid sleeps in, or "?" once it has exited."""
     try:
-        out, err = proc.communicate(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        out, err = proc.communicate()
-        check(False, "{} ended within {} s; its output:\n{}\n{}".format(" ".join(cmd[1:]), timeout, out[-3000:],
-                                                                         err[-1000:]))
-    return subprocess.CompletedProcess(cmd, proc.returncode, out, err)
+        with open("/proc/{}/wchan".format(pid)) as f:
+            return f.read()
+    except OSError:
+        return "?"
 
 
 def finish(proc, out, timeout=600):
     """proc.communicate() of a sweep.py from start(), at most timeout seconds:
-    one that hangs is killed with its LAMMPS runs and is a FAIL line with the
-    states of those processes and what it printed, not a silent CTest timeout."""
+    one that hangs is killed with its LAMMPS runs (those under out, if given)
+    and is a FAIL line with the states of those processes and what it printed,
+    not a silent CTest timeout. Returns the CompletedProcess."""
     try:
-        return proc.communicate(timeout=timeout)[0]
+        text, err = proc.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
-        groups = lammps_alive(out)
-        states = {pid: st + " " + open("/proc/{}/wchan".format(pid)).read()
-                  for pid, st in group_states(groups).items()}
+        groups = lammps_alive(out) if out else []
+        states = {pid: st + " " + wait_channel(pid) for pid, st in group_states(groups).items()}
         for pgid in groups + [proc.pid]:
             try:
                 os.killpg(pgid, signal.SIGKILL)
             except ProcessLookupError:
                 pass
-        text = proc.communicate()[0]
-        check(False, "sweep.py in {} ended within {} s; its LAMMPS (pid: state, wait): {}; its output:\n{}".format(
-            out, timeout, states, text[-3000:]))
-        return text
+        text, err = proc.communicate()
+        check(False, "{} ended within {} s; its LAMMPS (pid: state, wait): {}; its output:\n{}\n{}".format(
+            " ".join(proc.args[1:]), timeout, states, text[-3000:], (err or "")[-1000:]))
+    return subprocess.CompletedProcess(proc.args, proc.returncode, text, err)
+
+
+def run_sweep(cmd, timeout=600):
+    """A sweep.py command to its end, stdout and stderr captured apart."""
+    out = cmd[cmd.index("--out") + 1] if "--out" in cmd else None
+    return finish(start(cmd, merge_stderr=False), out, timeout)
 
 
 def wait_for(proc, cond, timeout=120):
@@ -290,7 +290,7 @@ def main(build):
             hit = stopped is not None
             if hit:
                 break
-            text = finish(proc, out)
+            text = finish(proc, out).stdout
             print("     (missed the {} window, attempt {})".format(stage, attempt + 1), flush=True)
             if attempt < 2:
                 shutil.rmtree(out, ignore_errors=True)
@@ -299,7 +299,7 @@ def main(build):
             proc.send_signal(signal.SIGTERM)
             forwarded = signal_reached(stopped, signal.SIGTERM)
             thaw(stopped)
-            text = finish(proc, out)
+            text = finish(proc, out).stdout
         left = lammps_alive(out)
         check(hit and forwarded and proc.returncode == 128 + signal.SIGTERM and not left
               and not finished(rundir),
