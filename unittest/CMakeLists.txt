@@ -14,6 +14,16 @@ if(EXISTS /usr/bin/python3)
   set_tests_properties(tools.liggghts2sjkr PROPERTIES LABELS unit)
 endif()
 
+# CMakeLists.txt on stand-in LAMMPS trees: hertz/sjkr/omp only for a LAMMPS
+# with OPENMP, and a build tree that leaves the pinned LAMMPS for the user's
+# own (needs the pinned LAMMPS built: it is, when this tree uses it)
+if(EXISTS /usr/bin/python3 AND GRANLUBE_PINNED_LAMMPS)
+  add_test(NAME tools.cmake_lammps
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/unittest/tools/test_cmake_lammps.py
+                   ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER})
+  set_tests_properties(tools.cmake_lammps PROPERTIES LABELS integration TIMEOUT 300)
+endif()
+
 # Layer 2: LAMMPS through its C++ API, with the plugin loaded.
 # looked up anew each configure: LAMMPS_BINARY_DIR may have moved
 unset(LAMMPS_LIBRARY CACHE)

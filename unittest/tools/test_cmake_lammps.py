@@ -1,0 +1,121 @@
+#!/usr/bin/python3
+"""The top-level CMakeLists.txt with a LAMMPS of the user's own, configured on
+stand-in LAMMPS trees (no compilation of the plugin):
+
+- hertz/sjkr/omp (GRANLUBE_OPENMP=AUTO) is built exactly when the LAMMPS build
+  given has the OPENMP package: its CMakeCache says PKG_OPENMP, or, without a
+  CMake cache, its library exports ThrOMP symbols. A plugin with the style does
+  not load into a LAMMPS without the package, so no build given means off.
+- GRANLUBE_OPENMP=ON with no OPENMP headers is a configure error naming them.
+- A build tree set up with the pinned LAMMPS switches to a LAMMPS_SOURCE_DIR
+  given later and forgets the pinned build's paths and its build/lmp link.
+
+    test_cmake_lammps.py CMAKE CXX_COMPILER
+"""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what, flush=True)
+    if not cond:
+        failures.append(what)
+
+
+def configure(cmake, build, *defs):
+    p = subprocess.run([cmake, "-S", ROOT, "-B", build, "-DGRANLUBE_TESTS=OFF", "-DGRANLUBE_BENCHMARKS=OFF"]
+                       + list(defs), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+    return p.returncode, p.stdout
+
+
+def cache(build, name):
+    with open(os.path.join(build, "CMakeCache.txt")) as f:
+        for line in f:
+            if line.startswith(name + ":"):
+                return line.rstrip("\n").split("=", 1)[1]
+    return None
+
+
+def omp_line(text):
+    return next((l for l in text.splitlines() if "hertz/sjkr/omp" in l), "(no hertz/sjkr/omp line)")
+
+
+def main(cmake, cxx):
+    tmp = tempfile.mkdtemp(prefix="granlube-cmake-")
+    src = os.path.join(tmp, "src")
+    os.makedirs(os.path.join(src, "OPENMP"))
+    for f in ("lammpsplugin.h", "fix_neigh_history.h", os.path.join("OPENMP", "thr_omp.h")):
+        open(os.path.join(src, f), "w").close()
+    bare = os.path.join(tmp, "bare-src")
+    shutil.copytree(src, bare)
+    shutil.rmtree(os.path.join(bare, "OPENMP"))
+
+    def lammps_build(name, cache_line=None, library_source=None):
+        d = os.path.join(tmp, name)
+        os.makedirs(d)
+        if cache_line is not None:
+            with open(os.path.join(d, "CMakeCache.txt"), "w") as f:
+                f.write("CMAKE_BUILD_TYPE:STRING=Release\n" + cache_line + "\n")
+        if library_source is not None:
+            cpp = os.path.join(d, "lib.cpp")
+            with open(cpp, "w") as f:
+                f.write(library_source)
+            subprocess.run([cxx, "-shared", "-fPIC", "-o", os.path.join(d, "liblammps.so.0"), cpp], check=True)
+        return d
+
+    cases = [
+        ("CMake build with PKG_OPENMP:BOOL=on", lammps_build("omp-on", "PKG_OPENMP:BOOL=on"), True),
+        ("CMake build with PKG_OPENMP:BOOL=OFF", lammps_build("omp-off", "PKG_OPENMP:BOOL=OFF"), False),
+        ("CMake build without a PKG_OPENMP entry", lammps_build("omp-none", "PKG_GRANULAR:BOOL=on"), False),
+        ("library exporting LAMMPS_NS::ThrOMP", lammps_build(
+            "lib-omp", library_source="namespace LAMMPS_NS { struct ThrOMP { ThrOMP(); }; ThrOMP::ThrOMP() {} }\n"),
+         True),
+        ("library without ThrOMP", lammps_build(
+            "lib-plain", library_source="namespace LAMMPS_NS { struct Pair { Pair(); }; Pair::Pair() {} }\n"), False),
+        ("no LAMMPS build given", None, False),
+    ]
+    for k, (what, bindir, expect) in enumerate(cases):
+        build = os.path.join(tmp, "b{}".format(k))
+        defs = ["-DLAMMPS_SOURCE_DIR=" + src] + (["-DLAMMPS_BINARY_DIR=" + bindir] if bindir else [])
+        rc, text = configure(cmake, build, *defs)
+        line = omp_line(text)
+        built = "hertz/sjkr/omp built" in line
+        check(rc == 0 and built == expect and ("not built" in line) == (not expect),
+              "{}: hertz/sjkr/omp {} ({})".format(what, "built" if expect else "not built", line.strip()))
+
+    build = os.path.join(tmp, "b-forced")
+    rc, text = configure(cmake, build, "-DLAMMPS_SOURCE_DIR=" + bare, "-DGRANLUBE_OPENMP=ON")
+    check(rc != 0 and "OPENMP/thr_omp.h" in text and "GRANLUBE_OPENMP=OFF" in text,
+          "GRANLUBE_OPENMP=ON without OPENMP headers: configure error naming thr_omp.h (exit {})".format(rc))
+
+    # the pinned LAMMPS first (tools/get-lammps: built already by the suite's
+    # own build tree), then the user's own source tree in the same build tree
+    build = os.path.join(tmp, "b-switch")
+    rc, text = configure(cmake, build)
+    pinned_bin = cache(build, "LAMMPS_BINARY_DIR") if rc == 0 else None
+    check(rc == 0 and pinned_bin and os.path.islink(os.path.join(build, "lmp")),
+          "pinned LAMMPS configured ({}) with build/lmp".format(pinned_bin))
+    rc, text = configure(cmake, build, "-DLAMMPS_SOURCE_DIR=" + src)
+    check(rc == 0 and cache(build, "LAMMPS_SOURCE_DIR") == src and cache(build, "LAMMPS_BINARY_DIR") == ""
+          and cache(build, "LAMMPS_EXECUTABLE") == "" and not os.path.lexists(os.path.join(build, "lmp"))
+          and "not built (no LAMMPS build given" in omp_line(text),
+          "then -DLAMMPS_SOURCE_DIR=own: source {}, binary dir '{}', executable '{}', build/lmp gone: {}".format(
+              cache(build, "LAMMPS_SOURCE_DIR"), cache(build, "LAMMPS_BINARY_DIR"),
+              cache(build, "LAMMPS_EXECUTABLE"), not os.path.lexists(os.path.join(build, "lmp"))))
+    rc, text = configure(cmake, build)
+    check(rc == 0 and cache(build, "LAMMPS_SOURCE_DIR") == src,
+          "and a plain reconfigure keeps the own LAMMPS ({})".format(cache(build, "LAMMPS_SOURCE_DIR")))
+
+    shutil.rmtree(tmp, ignore_errors=True)
+    print("{} failure(s)".format(len(failures)))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2]))
