@@ -158,11 +158,16 @@ def main(build):
     check(abs(late[1] + 1.0) < 1e-5 and math.isclose(late[0], 0.9 + 8 * sin24, rel_tol=1e-9) and late[2] > late[3],
           "rain zone: terminal sinking speed rain_speed = 1, horizontal motion not braked (v_x {:.9f}, v_z {:.9f} "
           "at t = 8, z {:.2f} above the zone's floor {:.2f})".format(*late))
+    had_state = os.path.exists(os.path.join(hand, "flow.state"))
     p = subprocess.run([lmp, "-in", "in.prepare", "-var", "plugin", plugin, "-var", "out", hand,
                         "-var", "preset", "test", "-var", "Nr", "4", "-var", "C", "2e4", "-var", "settle_max", "0.2",
                         "-log", "none"], cwd=CHUTE, capture_output=True, text=True, env=env)
     check("in.prepare: bulk-lubricant cohesion C = 2e4 from -var C" in p.stdout,
           "-var C overrides the table's cohesion, and the log says so")
+    # ... into the directory of a finished flow: in.flow must start over from
+    # the new preparation, not report the old flow as done
+    check(had_state and p.returncode == 0 and not os.path.exists(os.path.join(hand, "flow.state")),
+          "in.prepare again in a finished run directory removes its flow.state (there before: {})".format(had_state))
 
     # S = 10, N_r = 1000: lattice sites past neigh_modify's default 2000 per sphere,
     # and a lattice not commensurate with W (sites cut into the walls and sit too
