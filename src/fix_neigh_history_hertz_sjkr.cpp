@@ -12,10 +12,22 @@ FixNeighHistoryHertzSJKR::FixNeighHistoryHertzSJKR(LAMMPS *lmp, int narg, char *
 {
 }
 
+int FixNeighHistoryHertzSJKR::setmask()
+{
+  return FixNeighHistory::setmask() | FixConst::END_OF_STEP;
+}
+
 // also reached through setup_post_neighbor() and min_post_neighbor()
 void FixNeighHistoryHertzSJKR::post_neighbor()
 {
   FixNeighHistory::post_neighbor();
+  history_in_atoms = false;
+}
+
+// the pair style has advanced the list's history in this step; the per-atom
+// copy of post_run() is old (a run with "pre no" did not reneighbor)
+void FixNeighHistoryHertzSJKR::end_of_step()
+{
   history_in_atoms = false;
 }
 

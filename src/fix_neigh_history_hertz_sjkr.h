@@ -10,7 +10,9 @@
    write_restart.cpp). This fix tracks where the current history is
    instead: post_run() (end of every run and of every run-every chunk)
    leaves it in the per-atom arrays, which travel with migrating atoms; a
-   new neighbor list (post_neighbor) makes the list the current copy.
+   new neighbor list (post_neighbor) or a step taken with the old one
+   (end_of_step: a run with "pre no" skips setup) makes the list the
+   current copy.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_NEIGH_HISTORY_HERTZ_SJKR_H
@@ -23,7 +25,9 @@ namespace LAMMPS_NS {
 class FixNeighHistoryHertzSJKR : public FixNeighHistory {
  public:
   FixNeighHistoryHertzSJKR(class LAMMPS *, int, char **);
+  int setmask() override;
   void post_neighbor() override;
+  void end_of_step() override;
   void post_run() override;
   void write_restart(FILE *) override;
 

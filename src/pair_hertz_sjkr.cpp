@@ -132,6 +132,10 @@ std::pair<std::string, std::string> species_pair(const std::string &a, const std
 
 std::string check_coefficients(const double *v)
 {
+  // pair_coeff and the file refuse inf already; fix adapt's variables do not
+  static const char *const names[NCOEFF] = {"kn", "kt", "e", "mu", "cohesion"};
+  for (int k = 0; k < NCOEFF; ++k)
+    if (std::isinf(v[k])) return fmt::format("{} must be finite, got {}", names[k], v[k]);
   if (!(v[KN] >= 0.0)) return fmt::format("kn must be >= 0, got {}", v[KN]);
   if (!(v[KT] >= 0.0)) return fmt::format("kt must be >= 0, got {}", v[KT]);
   if (!(v[E] > 0.0 && v[E] <= 1.0)) return fmt::format("e must be in (0,1], got {}", v[E]);

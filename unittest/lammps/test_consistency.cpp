@@ -231,28 +231,35 @@ TEST(PairConsistency, RestartsWrittenDuringRunsCarryTheHistory)
 
 // A run with "pre no" skips setup, and with it the post_neighbor() that marks
 // the neighbor list as the current history; the per-atom copy is the
-// previous run's. The restart command's file at step 150 (lists otherwise
-// rebuilt every 200 steps) still holds the current history: LAMMPS
-// reneighbors on every restart step (Neighbor::decide), which this checks.
+// previous run's. The restart command's file at step 150 (lists rebuilt every
+// 200 steps) must hold the current history: with the restart command given
+// before the first run LAMMPS also reneighbors on every restart step
+// (Neighbor::decide); given between the runs, it does not (no init), and only
+// the end of a step marks the list current.
 TEST(PairConsistency, RestartDuringARunWithPreNoCarriesTheHistory)
 {
   const std::string dir = granlube_test::shared_tempdir();
   const std::string neigh = "neigh_modify delay 0 every 200 check no\n";
-  std::map<long, std::vector<double>> plain;
-  {
+  for (bool restart_between_runs : {false, true}) {
+    SCOPED_TRACE(restart_between_runs ? "restart command between the runs" : "restart command before the runs");
+    const std::string restart = "restart 150 " + dir + "/preno.*.restart";
+    std::map<long, std::vector<double>> plain;
+    {
+      Lammps lmp;
+      lmp.cmds(mixture("on", kElasticPair) + neigh);
+      if (!restart_between_runs) lmp.cmd(restart);
+      lmp.cmd("run 100");
+      if (restart_between_runs) lmp.cmd(restart);
+      lmp.cmd("run 200 pre no");
+      plain = lmp.gather("xu");
+    }
     Lammps lmp;
-    lmp.cmds(mixture("on", kElasticPair) + neigh);
-    lmp.cmd("restart 150 " + dir + "/preno.*.restart");
-    lmp.cmd("run 100");
-    lmp.cmd("run 200 pre no");
-    plain = lmp.gather("xu");
+    lmp.cmds("atom_modify map array\n");
+    lmp.cmd("read_restart " + dir + "/preno.150.restart");
+    lmp.cmds(kRestartFixes + neigh);
+    lmp.cmd("run 150");
+    EXPECT_LT(granlube_test::max_abs_diff(plain, lmp.gather("xu")), kRoundoff);
   }
-  Lammps lmp;
-  lmp.cmds("atom_modify map array\n");
-  lmp.cmd("read_restart " + dir + "/preno.150.restart");
-  lmp.cmds(kRestartFixes + neigh);
-  lmp.cmd("run 150");
-  EXPECT_LT(granlube_test::max_abs_diff(plain, lmp.gather("xu")), kRoundoff);
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   MPI_Barrier(MPI_COMM_WORLD);

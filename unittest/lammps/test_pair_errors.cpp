@@ -206,6 +206,10 @@ TEST(PairErrors, FixAdaptValuesAreChecked)
   EXPECT_LAMMPS_ERROR(kBox + "pair_style hertz/sjkr\npair_coeff * * " + kGood +
                           "\nvariable m equal -1\nfix a all adapt 1 pair hertz/sjkr mu 1 2 v_m\nrun 1\n",
                       "type pair 1 2: mu must be >= 0, got -1");
+  // a variable that overflows: inf would pass every sign test
+  EXPECT_LAMMPS_ERROR(kBox + "pair_style hertz/sjkr\npair_coeff * * " + kGood +
+                          "\nvariable k equal 1e200*1e200\nfix a all adapt 1 pair hertz/sjkr kn 1 2 v_k\nrun 1\n",
+                      "type pair 1 2: kn must be finite, got inf");
 }
 
 // error->one() on the rank that finds the pair: not in the 2-rank run (mpi.two_ranks)
