@@ -348,6 +348,9 @@ def table(results):
 
 
 if __name__ == "__main__":
+    if len(sys.argv) < 2 or sys.argv[1] in ("-h", "--help"):
+        print("usage: aggregate.py RUNDIR [RUNDIR ...]: the study's quantities of each analysed run, with errors")
+        sys.exit(0 if len(sys.argv) > 1 else 2)
     for d in sys.argv[1:]:
         res = analyze(d)
         for k, v in res.items():

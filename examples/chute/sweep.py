@@ -63,7 +63,8 @@ def parse_args(argv):
                    help="deck values from examples/chute/preset.<name> and its N_r list (default demo)")
     p.add_argument("--Nr", type=float, nargs="+", help="N_r of the runs with cohesion (default: the preset's)")
     p.add_argument("--Nr-dry", type=float, nargs="+", dest="Nr_dry",
-                   help="N_r of the runs without cohesion (default: those of --Nr)")
+                   help="N_r of the runs without cohesion (default: those of --Nr if given, "
+                        "else the preset's dry list, else its --Nr list)")
     p.add_argument("--cohesion", type=int, nargs="+", choices=[0, 1],
                    help="series to run: 1 with bulk-lubricant cohesion (the table's C, or --set C=...), "
                         "0 without (default: the preset's)")

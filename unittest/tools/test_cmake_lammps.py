@@ -19,13 +19,10 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-failures = []
+sys.path.insert(0, os.path.join(ROOT, "unittest"))
+from checklist import Checklist  # noqa: E402
 
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what, flush=True)
-    if not cond:
-        failures.append(what)
+check = Checklist()
 
 
 def configure(cmake, build, *defs):
@@ -113,8 +110,7 @@ def main(cmake, cxx):
           "and a plain reconfigure keeps the own LAMMPS ({})".format(cache(build, "LAMMPS_SOURCE_DIR")))
 
     shutil.rmtree(tmp, ignore_errors=True)
-    print("{} failure(s)".format(len(failures)))
-    return 1 if failures else 0
+    return check.exit_status()
 
 
 if __name__ == "__main__":
