@@ -253,6 +253,36 @@ def main(build):
                       what, "warns: LIGGGHTS stops ({})".format(
                           ", ".join(f for f, w in (("soft", soft_warned), ("hard", hard_warned)) if w))
                       if soft_warned or hard_warned else "no LIGGGHTS-stops warning", p.stderr.strip()[-200:]))
+        # constructs read as LIGGGHTS reads them, or refused where the converter cannot follow them
+        same(SAMPLE.replace("variable Yg equal 6.3e10", 'variable Yg string "6.3e10"'),
+             "a quoted string variable")
+        same(SAMPLE.replace("units si", 'units si\nvariable restart index 0\n'
+                                        'if "${restart} == 1" then "read_restart r.restart" else "print fresh"'),
+             "an 'if' that runs nothing the converter reads")
+        bad(SAMPLE.replace("variable Yg equal 6.3e10", 'variable Yg string "6.3e10 2e9"'), [],
+            "it holds several words, '6.3e10 2e9'", "a string variable of several words")
+        bad(SAMPLE.replace("variable Yg equal 6.3e10", 'variable Yg equal 6.3e10\nvariable case index 1\n'
+                                                       'if "${case} == 2" then "variable Yg equal 1e9"'), [],
+            "an 'if' may set it", "a variable an 'if' may set, used in a property")
+        bad(SAMPLE + 'if "${case} == 2" then "unfix m4" &\n  "fix m4 all property/global coefficientFriction '
+                     'peratomtypepair 3 0.9 0.9 0.9 0.9 0.9 0.9 0.9 0.9 0.9"\n', [],
+            "'if' may run 'fix m4 all property/global coefficientFriction", "a property set inside an 'if'")
+        bad(SAMPLE.replace("pair_style gran model hertz tangential history cohesion sjkr rolling_friction cdt",
+                           "pair_style gran/hooke/history"), [], "pair_style gran/hooke/history is not read",
+            "LIGGGHTS 2.x / LAMMPS style name")
+        for script, warning, expect, what in (
+                (SAMPLE + "label again\njump SELF again\n", "jump is not followed", True, "a jump"),
+                (SAMPLE, "cohesion sjkr without tangential_reduce", True, "cohesion sjkr, no tangential_reduce"),
+                (SAMPLE.replace("rolling_friction cdt", "tangential_reduce off"),
+                 "cohesion sjkr without tangential_reduce", False, "cohesion sjkr tangential_reduce off"),
+                (SAMPLE.replace("rolling_friction cdt", "tangential_damping on limitForce off"), "is not mapped",
+                 False, "the default settings tangential_damping on, limitForce off"),
+                (SAMPLE.replace("0.3 0.4 0.2\n", "0.3 0.4 0.05\n").replace(" rolling_friction cdt", ""),
+                 "type pair(s) 3 3 is 0.05 or less", True, "e = 0.05 (LIGGGHTS' sanity check)")):
+            open(path, "w").write(script.replace("fix m6", "#fix m6"))
+            p = run([path, "-o", "w.sjkr"], tmp)
+            check(p.returncode == 0 and (warning in p.stderr) == expect, "{}: converted, {} '{}' ({})".format(
+                what, "warns" if expect else "no warning", warning, p.stderr.strip()[-200:]))
         # include paths are relative to where LIGGGHTS runs (--cwd, default the script's directory)
         os.makedirs(os.path.join(tmp, "sub"), exist_ok=True)
         lines = SAMPLE.splitlines(keepends=True)
