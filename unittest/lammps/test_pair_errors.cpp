@@ -175,6 +175,13 @@ TEST(PairErrors, KeywordsInAnyOrderEachOnce)
                       "pair_coeff hertz/sjkr \\* \\*: keyword kn is required with kt");
   EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 e 0.7 mu 0.3"),
                       "keywords kn and kt \\(or E_mod and nu\\) are required");
+  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 nu 0.25 e 0.7 mu 0.3"),
+                      "pair_coeff hertz/sjkr 1 1: keyword E_mod is required with nu");
+  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1 E_mod 1e7 e 0.7 mu 0.3"),
+                      "pair_coeff hertz/sjkr 1 1: keyword nu is required with E_mod");
+  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 1 1"), "Illegal pair_coeff hertz/sjkr command: missing argument");
+  // wildcards with no pair i <= j in them (LAMMPS swaps plain numbers, not ranges)
+  EXPECT_LAMMPS_ERROR(with_coeffs("pair_coeff 2* 1 " + kGood), "Incorrect args for pair coefficients");
 }
 
 TEST(PairErrors, NonFiniteAndHexNumbersAreRefused)

@@ -914,31 +914,87 @@ run 0
   }
 }
 
-TEST(PairHertzSJKR, FrozenPartnerOfComparableMassCountsAsInfinitelyHeavy)
+TEST(PairHertzSJKR, FrozenPartnerCountsAsInfinitelyHeavy)
 {
-  // a bulk sphere hits a frozen bulk sphere of the same mass: e = 0.7 needs
-  // m* = m (the damping with m* = m/2 of two free spheres gives a larger e)
-  Lammps lmp;
-  lmp.cmds(two_type_setup());
-  const double v0 = 0.5, gap = 0.01;
-  lmp.cmds(fmt::format(R"(
-create_atoms 1 single 0 0 0
+  // a bulk sphere of mass 1 hits a frozen sphere of mass 5: e = 0.7 needs
+  // m* = 1, the moving sphere's mass. m* of two free spheres (5/6) damps
+  // less, m* = 5 (the frozen sphere's mass) more. The frozen sphere first and
+  // second in the atom order, left and right: the neighbor list then has it
+  // as i in some runs and as j in others.
+  for (int frozen_id : {1, 2})
+    for (double side : {-1.0, 1.0}) {
+      SCOPED_TRACE(fmt::format("frozen sphere is atom {}, ball coming from x {} 0", frozen_id,
+                               side > 0 ? ">" : "<"));
+      Lammps lmp;
+      lmp.cmds(two_type_setup());
+      const double v0 = 0.5, gap = 0.01;
+      const int ball = 3 - frozen_id;
+      const double x_ball = side * (1.0 + gap);
+      lmp.cmds(fmt::format(R"(
 create_atoms 1 single {} 0 0
-set atom * diameter 1.0 mass 1.0
-set atom 2 vx {}
-group wall id 1
-group ball id 2
+create_atoms 1 single {} 0 0
+set atom * diameter 1.0
+set atom {} mass 5.0
+set atom {} mass 1.0 vx {}
+group wall id {}
+group ball id {}
 fix freeze wall freeze
 fix 1 ball nve/sphere
 )",
-                       1.0 + gap, -v0));
-  const double th = gc::hertz_contact_time(1.0, 0.25, kKn, v0);
-  const double dt = th / 2000.0;
-  lmp.cmd(fmt::format("timestep {}", dt));
-  lmp.cmd(fmt::format("run {}", (int) ((gap / v0 + 2.0 * th) / dt) + 10));
-  EXPECT_GT(lmp.eval("x[2]-x[1]"), 1.0) << "still in contact";
-  EXPECT_NEAR(lmp.eval("vx[2]") / v0, 0.7, 0.007);
-  EXPECT_EQ(lmp.eval("vx[1]"), 0.0);
+                           frozen_id == 1 ? 0.0 : x_ball, frozen_id == 1 ? x_ball : 0.0, frozen_id, ball,
+                           -side * v0, frozen_id, ball));
+      const double th = gc::hertz_contact_time(1.0, 0.25, kKn, v0);
+      const double dt = th / 2000.0;
+      lmp.cmd(fmt::format("timestep {}", dt));
+      lmp.cmd(fmt::format("run {}", (int) ((gap / v0 + 2.0 * th) / dt) + 10));
+      EXPECT_GT(std::abs(lmp.eval(fmt::format("x[{}]-x[{}]", ball, frozen_id))), 1.0) << "still in contact";
+      EXPECT_NEAR(side * lmp.eval(fmt::format("vx[{}]", ball)) / v0, 0.7, 0.007);
+      EXPECT_EQ(lmp.eval(fmt::format("vx[{}]", frozen_id)), 0.0);
+    }
+}
+
+TEST(PairHertzSJKR, ObliqueCohesiveCollisionKeepsTheAngularMomentum)
+{
+  // The force and both torques act at one contact point: the lever arms
+  // R_i - delta/2 and R_j - delta/2 add up to the centre distance, so
+  // sum x x F + sum tau = 0 at every force evaluation, and velocity Verlet
+  // keeps the total angular momentum (orbital about the centre of mass plus
+  // I omega, I = 2/5 m R^2) to round-off. A flipped torque, a lever arm of R,
+  // or a tangential force off the contact plane changes it by O(delta/R) or more.
+  Lammps lmp;
+  lmp.cmds(two_type_setup("8e4"));
+  lmp.cmds(R"(
+create_atoms 1 single 0 0 0
+create_atoms 2 single 0.79 0.12 0.05
+set atom 1 diameter 1.0 mass 1.0
+set atom 2 diameter 0.6 mass 0.3
+set atom 1 vx 0.5 vy 0.4 omega 0 0 20
+set atom 2 vx -0.5 omega 3 -2 1
+fix 1 all nve/sphere
+timestep 1e-5
+)");
+  const double spin1 = 0.4 * 1.0 * 0.25, spin2 = 0.4 * 0.3 * 0.09;    // I = 2/5 m R^2
+  const char *dims[] = {"x", "y", "z"};
+  auto orbital = [&](int k) { return lmp.eval(fmt::format("angmom(all,{})", dims[k])); };
+  auto total = [&](int k) {
+    auto omega = lmp.gather("omega");
+    return orbital(k) + spin1 * omega[1][k] + spin2 * omega[2][k];
+  };
+  double before[3], orbital_before[3];
+  for (int k = 0; k < 3; ++k) {
+    before[k] = total(k);
+    orbital_before[k] = orbital(k);
+  }
+  lmp.cmd("run 3000");
+  // scale: the spin angular momentum, 2.0; round-off, about 1e-16 of it a step, stays below
+  // 1e-12 over 3000 steps; a lever arm of R instead of R - delta/2 for the small sphere: 1.6e-4
+  const double tol = 1e-10 * 2.0;
+  double exchanged = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(total(k), before[k], tol) << "L_" << dims[k];
+    exchanged = std::max(exchanged, std::abs(orbital(k) - orbital_before[k]));
+  }
+  EXPECT_GT(exchanged, 1e4 * tol) << "the contact moved angular momentum between orbit and spin";
 }
 
 TEST(PairHertzSJKR, TimestepCheckTakesEachTypesShortestContactOnAnyRanks)
