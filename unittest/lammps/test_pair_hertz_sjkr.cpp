@@ -291,6 +291,70 @@ pair_coeff 2 2 hertz 2e6 0.05 damping coeff_restitution tangential linear_nohist
   EXPECT_LT(granlube_test::max_abs_diff(fa, fb), 1e-12 * fmax);
 }
 
+TEST(PairHertzSJKR, TangentialDampingEqualsStockPairGranular)
+{
+  // In a run's setup the history is not advanced: a fresh contact's
+  // tangential force is the damping alone, -gamma_t v_t. Stock pair granular
+  // damps with xt times its normal prefactor 2 sqrt(5/6) sqrt(3/2) |beta|
+  // sqrt(m* kn a); hertz/sjkr's gamma_t = 2 sqrt(5/6) |beta| sqrt(m* kt a),
+  // so the two agree for xt = sqrt(2 kt / (3 kn)): kt = 3e6, kn = 2e6, xt = 1.
+  // mu is large enough for no cap; spins are 0 (the two styles take the
+  // surface velocity with different lever arms).
+  const std::string box = R"(
+units lj
+atom_style sphere
+atom_modify map array
+comm_modify vel yes
+region box block -5 5 -5 5 -5 5
+create_box 2 box
+)";
+  const std::string atoms = R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0.97 0.1 0.05
+create_atoms 2 single -0.53 0.02 0.0
+create_atoms 2 single 1.52 0.1 0.08
+create_atoms 1 single 0.45 0.85 -0.1
+set atom 1 diameter 1.0 mass 1.0
+set atom 2 diameter 1.02 mass 1.06
+set atom 3 diameter 0.1 mass 4.1e-4
+set atom 4 diameter 0.1 mass 4.3e-4
+set atom 5 diameter 0.95 mass 0.9
+velocity all create 0.5 4928 mom no rot no
+set atom * omega 0 0 0
+fix 1 all nve/sphere
+run 0
+)";
+  auto ours = [&](double mu) {
+    Lammps lmp;
+    lmp.cmds(box + fmt::format(R"(
+pair_style hertz/sjkr dt_check no
+pair_coeff 1 1 kn 2e6 kt 3e6 e 0.7 mu {0}
+pair_coeff 1 2 kn 2e6 kt 3e6 e 0.3 mu {0}
+pair_coeff 2 2 kn 2e6 kt 3e6 e 0.05 mu {0}
+)",
+                               mu) +
+             atoms);
+    return lmp.gather("f");
+  };
+  // ours first: a second instance that loads the plugin while one is alive does not register it
+  const auto with_friction = ours(1000.0), normal_only = ours(0.0);
+  Lammps stock;
+  stock.cmds(box + R"(
+pair_style granular
+pair_coeff 1 1 hertz 2e6 0.7 damping coeff_restitution tangential mindlin 3e6 1.0 1000
+pair_coeff 1 2 hertz 2e6 0.3 damping coeff_restitution tangential mindlin 3e6 1.0 1000
+pair_coeff 2 2 hertz 2e6 0.05 damping coeff_restitution tangential mindlin 3e6 1.0 1000
+)" + atoms);
+  const auto fb = stock.gather("f");
+  double fmax = 0.0;
+  for (const auto &[id, v] : fb)
+    for (double c : v) fmax = std::max(fmax, std::fabs(c));
+  ASSERT_GT(fmax, 1e2);
+  // the tangential damping is a real part of the force
+  EXPECT_GT(granlube_test::max_abs_diff(with_friction, normal_only), 1e-3 * fmax);
+  EXPECT_LT(granlube_test::max_abs_diff(with_friction, fb), 1e-12 * fmax);
+}
+
 TEST(PairHertzSJKR, SingleAndVirialMatchTheContactForce)
 {
   Lammps lmp;
