@@ -235,11 +235,17 @@ run 0
   EXPECT_GT(f[0], 0.0);
 }
 
-TEST(PairHertzSJKR, NormalForcesEqualStockPairGranular)
-{
-  // cohesion 0, mu 0: only the Hertz + restitution damping normal force acts,
-  // which pair granular computes with hertz + damping coeff_restitution
-  const std::string atoms = R"(
+// a free 2-type box, and five spheres of unlike sizes and masses, some in
+// contact, with random velocities and no spin, forces from run 0
+const std::string kFreeBox = R"(
+units lj
+atom_style sphere
+atom_modify map array
+comm_modify vel yes
+region box block -5 5 -5 5 -5 5
+create_box 2 box
+)";
+const std::string kFiveSpheresInContact = R"(
 create_atoms 1 single 0 0 0
 create_atoms 1 single 0.97 0.1 0.05
 create_atoms 2 single -0.53 0.02 0.0
@@ -255,33 +261,26 @@ set atom * omega 0 0 0
 fix 1 all nve/sphere
 run 0
 )";
+
+TEST(PairHertzSJKR, NormalForcesEqualStockPairGranular)
+{
+  // cohesion 0, mu 0: only the Hertz + restitution damping normal force acts,
+  // which pair granular computes with hertz + damping coeff_restitution
   Lammps ours, stock;
-  ours.cmds(R"(
-units lj
-atom_style sphere
-atom_modify map array
-comm_modify vel yes
-region box block -5 5 -5 5 -5 5
-create_box 2 box
+  ours.cmds(kFreeBox + R"(
 pair_style hertz/sjkr dt_check no
 pair_coeff 1 1 kn 2e6 kt 2e6 e 0.7 mu 0
 pair_coeff 1 2 kn 2e6 kt 2e6 e 0.3 mu 0
 pair_coeff 2 2 kn 2e6 kt 2e6 e 0.05 mu 0
 )");
-  ours.cmds(atoms);
-  stock.cmds(R"(
-units lj
-atom_style sphere
-atom_modify map array
-comm_modify vel yes
-region box block -5 5 -5 5 -5 5
-create_box 2 box
+  ours.cmds(kFiveSpheresInContact);
+  stock.cmds(kFreeBox + R"(
 pair_style granular
 pair_coeff 1 1 hertz 2e6 0.7 damping coeff_restitution tangential linear_nohistory 0 0
 pair_coeff 1 2 hertz 2e6 0.3 damping coeff_restitution tangential linear_nohistory 0 0
 pair_coeff 2 2 hertz 2e6 0.05 damping coeff_restitution tangential linear_nohistory 0 0
 )");
-  stock.cmds(atoms);
+  stock.cmds(kFiveSpheresInContact);
   const auto fa = ours.gather("f");
   const auto fb = stock.gather("f");
   double fmax = 0.0;
@@ -300,51 +299,27 @@ TEST(PairHertzSJKR, TangentialDampingEqualsStockPairGranular)
   // so the two agree for xt = sqrt(2 kt / (3 kn)): kt = 3e6, kn = 2e6, xt = 1.
   // mu is large enough for no cap; spins are 0 (the two styles take the
   // surface velocity with different lever arms).
-  const std::string box = R"(
-units lj
-atom_style sphere
-atom_modify map array
-comm_modify vel yes
-region box block -5 5 -5 5 -5 5
-create_box 2 box
-)";
-  const std::string atoms = R"(
-create_atoms 1 single 0 0 0
-create_atoms 1 single 0.97 0.1 0.05
-create_atoms 2 single -0.53 0.02 0.0
-create_atoms 2 single 1.52 0.1 0.08
-create_atoms 1 single 0.45 0.85 -0.1
-set atom 1 diameter 1.0 mass 1.0
-set atom 2 diameter 1.02 mass 1.06
-set atom 3 diameter 0.1 mass 4.1e-4
-set atom 4 diameter 0.1 mass 4.3e-4
-set atom 5 diameter 0.95 mass 0.9
-velocity all create 0.5 4928 mom no rot no
-set atom * omega 0 0 0
-fix 1 all nve/sphere
-run 0
-)";
   auto ours = [&](double mu) {
     Lammps lmp;
-    lmp.cmds(box + fmt::format(R"(
+    lmp.cmds(kFreeBox + fmt::format(R"(
 pair_style hertz/sjkr dt_check no
 pair_coeff 1 1 kn 2e6 kt 3e6 e 0.7 mu {0}
 pair_coeff 1 2 kn 2e6 kt 3e6 e 0.3 mu {0}
 pair_coeff 2 2 kn 2e6 kt 3e6 e 0.05 mu {0}
 )",
                                mu) +
-             atoms);
+             kFiveSpheresInContact);
     return lmp.gather("f");
   };
   // ours first: a second instance that loads the plugin while one is alive does not register it
   const auto with_friction = ours(1000.0), normal_only = ours(0.0);
   Lammps stock;
-  stock.cmds(box + R"(
+  stock.cmds(kFreeBox + R"(
 pair_style granular
 pair_coeff 1 1 hertz 2e6 0.7 damping coeff_restitution tangential mindlin 3e6 1.0 1000
 pair_coeff 1 2 hertz 2e6 0.3 damping coeff_restitution tangential mindlin 3e6 1.0 1000
 pair_coeff 2 2 hertz 2e6 0.05 damping coeff_restitution tangential mindlin 3e6 1.0 1000
-)" + atoms);
+)" + kFiveSpheresInContact);
   const auto fb = stock.gather("f");
   double fmax = 0.0;
   for (const auto &[id, v] : fb)
