@@ -218,6 +218,10 @@ def main(build):
         same(four, "create_box 3 with properties for 4 types")
         bad(four.replace("create_box 3", "create_box 5"), [], "youngsModulus has 4 values for create_box's 5 atom types",
             "create_box with more types than the properties")
+        # LIGGGHTS needs values only up to the highest type in use: --types says which
+        same(four.replace("create_box 3", "create_box 5"), "create_box 5 with --types 3", ["--types", "3"])
+        bad(four, ["--types", "5"], "youngsModulus has 4 values for --types's 5 atom types", "--types beyond the values")
+        bad(four, ["--types", "0"], "--types must be >= 1", "--types 0")
         # '&' ends a line only as its last printable character, comment or not (LIGGGHTS' input.cpp)
         bad(SAMPLE.replace("0.1 0.3 0.5\n", "0.1 0.3 0.5 &  # row\n", 1), [], "'&' is not a number",
             "'&' before a comment does not continue the line")
