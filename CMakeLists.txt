@@ -27,8 +27,10 @@ set(LAMMPS_EXECUTABLE "" CACHE FILEPATH "LAMMPS executable the plugin is loaded 
 # follows changes of tools/get-lammps (its build options name its cache folder);
 # a LAMMPS_SOURCE_DIR other than the pinned one, given later to the same build
 # tree, switches it to that LAMMPS and forgets the pinned build's paths
-if(GRANLUBE_PINNED_LAMMPS AND DEFINED GRANLUBE_PINNED_LAMMPS_SOURCE_DIR
-   AND NOT LAMMPS_SOURCE_DIR STREQUAL GRANLUBE_PINNED_LAMMPS_SOURCE_DIR)
+get_filename_component(_given_src "${LAMMPS_SOURCE_DIR}" REALPATH)
+get_filename_component(_pinned_src "${GRANLUBE_PINNED_LAMMPS_SOURCE_DIR}" REALPATH)
+if(GRANLUBE_PINNED_LAMMPS AND DEFINED GRANLUBE_PINNED_LAMMPS_SOURCE_DIR AND LAMMPS_SOURCE_DIR
+   AND NOT _given_src STREQUAL _pinned_src)
   message(STATUS "granlube: LAMMPS_SOURCE_DIR is not the pinned LAMMPS: using ${LAMMPS_SOURCE_DIR}")
   set(GRANLUBE_PINNED_LAMMPS OFF CACHE INTERNAL "")
   foreach(_var LAMMPS_BINARY_DIR LAMMPS_EXECUTABLE)
@@ -100,10 +102,21 @@ target_compile_options(granlubeplugin PRIVATE ${GRANLUBE_KERNEL_OPTIONS})
 # with it does not load (undefined symbols) into a LAMMPS without that package.
 # AUTO asks the LAMMPS build given, on every configure: its CMakeCache, else
 # the symbols its library or executable exports; with no build given, off.
+# a build tree from before AUTO has the old option's BOOL: its ON was the
+# default then, an OFF the user's choice
+get_property(_omp_type CACHE GRANLUBE_OPENMP PROPERTY TYPE)
+if(_omp_type STREQUAL "BOOL")
+  if(GRANLUBE_OPENMP)
+    set(GRANLUBE_OPENMP AUTO CACHE STRING "" FORCE)
+  else()
+    set(GRANLUBE_OPENMP OFF CACHE STRING "" FORCE)
+  endif()
+endif()
 set(GRANLUBE_OPENMP AUTO CACHE STRING "Build hertz/sjkr/omp: AUTO (if the LAMMPS build has OPENMP), ON, OFF")
 set_property(CACHE GRANLUBE_OPENMP PROPERTY STRINGS AUTO ON OFF)
+string(TOUPPER "${GRANLUBE_OPENMP}" _omp_choice)
 set(_omp_why "GRANLUBE_OPENMP=${GRANLUBE_OPENMP}")
-if(GRANLUBE_OPENMP STREQUAL "AUTO")
+if(_omp_choice STREQUAL "AUTO")
   set(_omp OFF)
   set(_omp_why "no LAMMPS build given (LAMMPS_BINARY_DIR, LAMMPS_EXECUTABLE)")
   if(LAMMPS_BINARY_DIR AND EXISTS ${LAMMPS_BINARY_DIR}/CMakeCache.txt)
@@ -121,6 +134,10 @@ if(GRANLUBE_OPENMP STREQUAL "AUTO")
     if(LAMMPS_BINARY_DIR)
       file(GLOB _libs ${LAMMPS_BINARY_DIR}/liblammps*.so*)
       list(APPEND _binaries ${_libs})
+    endif()
+    if(NOT CMAKE_NM)
+      set(_binaries "")
+      set(_omp_why "no nm to read the symbols of the LAMMPS build")
     endif()
     foreach(_bin ${_binaries})
       if(EXISTS ${_bin})

@@ -8,7 +8,10 @@ stand-in LAMMPS trees (no compilation of the plugin):
   not load into a LAMMPS without the package, so no build given means off.
 - GRANLUBE_OPENMP=ON with no OPENMP headers is a configure error naming them.
 - A build tree set up with the pinned LAMMPS switches to a LAMMPS_SOURCE_DIR
-  given later and forgets the pinned build's paths and its build/lmp link.
+  given later and forgets the pinned build's paths and its build/lmp link;
+  the pinned source named through a link stays pinned.
+- An old tree's GRANLUBE_OPENMP:BOOL=ON (the option's default before AUTO)
+  becomes AUTO; "auto" in any case is AUTO.
 
     test_cmake_lammps.py CMAKE CXX_COMPILER
 """
@@ -86,6 +89,19 @@ def main(cmake, cxx):
         check(rc == 0 and built == expect and ("not built" in line) == (not expect),
               "{}: hertz/sjkr/omp {} ({})".format(what, "built" if expect else "not built", line.strip()))
 
+    # a build tree from before AUTO: the old option's cached BOOL ON was its default
+    off_build = cases[1][1]
+    build = os.path.join(tmp, "b-old-tree")
+    rc, text = configure(cmake, build, "-DLAMMPS_SOURCE_DIR=" + src, "-DLAMMPS_BINARY_DIR=" + off_build,
+                         "-DGRANLUBE_OPENMP:BOOL=ON")
+    check(rc == 0 and "not built (PKG_OPENMP=OFF" in omp_line(text) and cache(build, "GRANLUBE_OPENMP") == "AUTO",
+          "an old tree's GRANLUBE_OPENMP:BOOL=ON becomes AUTO ({})".format(omp_line(text).strip()))
+    build = os.path.join(tmp, "b-lower")
+    rc, text = configure(cmake, build, "-DLAMMPS_SOURCE_DIR=" + src, "-DLAMMPS_BINARY_DIR=" + cases[0][1],
+                         "-DGRANLUBE_OPENMP=auto")
+    check(rc == 0 and "hertz/sjkr/omp built (PKG_OPENMP=on" in omp_line(text),
+          "GRANLUBE_OPENMP=auto is AUTO ({})".format(omp_line(text).strip()))
+
     build = os.path.join(tmp, "b-forced")
     rc, text = configure(cmake, build, "-DLAMMPS_SOURCE_DIR=" + bare, "-DGRANLUBE_OPENMP=ON")
     check(rc != 0 and "OPENMP/thr_omp.h" in text and "GRANLUBE_OPENMP=OFF" in text,
@@ -98,6 +114,11 @@ def main(cmake, cxx):
     pinned_bin = cache(build, "LAMMPS_BINARY_DIR") if rc == 0 else None
     check(rc == 0 and pinned_bin and os.path.islink(os.path.join(build, "lmp")),
           "pinned LAMMPS configured ({}) with build/lmp".format(pinned_bin))
+    link = os.path.join(tmp, "pinned-src-link")
+    os.symlink(cache(build, "LAMMPS_SOURCE_DIR") if rc == 0 else tmp, link)
+    rc, text = configure(cmake, build, "-DLAMMPS_SOURCE_DIR=" + link)
+    check(rc == 0 and cache(build, "LAMMPS_BINARY_DIR") == pinned_bin and "not the pinned" not in text,
+          "the pinned source given again through a symbolic link keeps the pinned LAMMPS")
     rc, text = configure(cmake, build, "-DLAMMPS_SOURCE_DIR=" + src)
     check(rc == 0 and cache(build, "LAMMPS_SOURCE_DIR") == src and cache(build, "LAMMPS_BINARY_DIR") == ""
           and cache(build, "LAMMPS_EXECUTABLE") == "" and not os.path.lexists(os.path.join(build, "lmp"))

@@ -268,6 +268,10 @@ def main(build):
         bad(SAMPLE.replace("variable Yg equal 6.3e10", 'variable Yg equal 6.3e10\nvariable case index 1\n'
                                                        'if "${case} == 2" then "variable Yg equal 1e9"'), [],
             "an 'if' may set it", "a variable an 'if' may set, used in a property")
+        bad(SAMPLE.replace("variable Yg equal 6.3e10", 'variable case index 1\n'
+                                                       'if "${case} == 2" then "variable Yg index 1e9"\n'
+                                                       'variable Yg index 6.3e10'), [],
+            "an 'if' may set it", "an index variable an 'if' may set first, defined again after it")
         bad(SAMPLE + 'if "${case} == 2" then "unfix m4" &\n  "fix m4 all property/global coefficientFriction '
                      'peratomtypepair 3 0.9 0.9 0.9 0.9 0.9 0.9 0.9 0.9 0.9"\n', [],
             "'if' may run 'fix m4 all property/global coefficientFriction", "a property set inside an 'if'")
